@@ -147,7 +147,7 @@ extern const cli_alias cli_contact_sets;
 extern const cli_word cli_ball_model_words[];
 extern const cli_alias cli_ball_model_sets;
 #define CLI_OPT_BALL_MODEL                                                              \
-    {.flag = "--ball-model", .metavar = "NAME", .def = CF_BALL_MODEL_ORBITAL,          \
+    {.flag = "--ball-model", .metavar = "NAME", .def = CF_BALL_MODEL_SPIN,             \
      .help = "orbital (no spin), spin (spin and stick-slip traction) or paper (eq 2.2's " \
              "speeds)",                                                                 \
      .kind = CLI_WORD, .words = cli_ball_model_words, .sets = &cli_ball_model_sets}

@@ -45,7 +45,7 @@ static const cfi_row rows[CFI_SIM_OPTION_COUNT] = {
     [CF_SIM_TILT_INERTIA] = {"tilt_inertia", "kg m^2", -1.0, -1.0, 1e3, 0},
     [CF_SIM_CENTRIFUGAL] = {"centrifugal", "1", 0, 0, 1, 1},
     [CF_SIM_GYROSCOPIC] = {"gyroscopic", "1", 0, 0, 1, 1},
-    [CF_SIM_BALL_MODEL] = {"ball_model", "1", CF_BALL_MODEL_ORBITAL, 0, 2, 1},
+    [CF_SIM_BALL_MODEL] = {"ball_model", "1", CF_BALL_MODEL_SPIN, 0, 2, 1},
     [CF_SIM_TRACTION] = {"traction", "1", CF_TRACTION_COULOMB, 0, 1, 1},
     /* Hunt and Crossley's damping meets e to 1 % down to 0.9 and 6 % at 0.8
      * (docs/model.md); below 0.5 it misses by a third */

@@ -2,8 +2,10 @@
  * model_fixture.h - the model of the paper's bearing, built directly for
  * the internal tests that call its functions (test_model.c,
  * test_contact_line.c): the bearing with a radial clearance, so that its
- * term is not zero, the default options under one contact model, and room
- * for a state.
+ * term is not zero, the default options under one contact model but with
+ * the orbital ball model (the one whose derivative test_model.c writes out by
+ * hand; the spin model's has its own tests in test_spin.c), and room for a
+ * state.
  */
 #ifndef CAGEFREE_MODEL_FIXTURE_H
 #define CAGEFREE_MODEL_FIXTURE_H
@@ -52,6 +54,7 @@ static inline int fixture_setup(void **state, cf_contact_model model)
     for (int k = 0; k < CFI_SIM_OPTION_COUNT; k++)
         assert_int_equal(cf_sim_option_default((cf_sim_option)k, &f->opt[k]), CF_OK);
     f->opt[CF_SIM_CONTACT_MODEL] = model;
+    f->opt[CF_SIM_BALL_MODEL] = CF_BALL_MODEL_ORBITAL;
     fixture_build(f);
     *state = f;
     return 0;

@@ -341,7 +341,10 @@ class TestSimulation(unittest.TestCase):
                 self.assertEqual(s.stat("first_collision"), num(summary["first_collision_s"]))
                 self.assertEqual(s.stat("collision_rate"), num(summary["collisions_per_s"]))
                 self.assertEqual(s.stat("gap_spread") * 1e3, num(summary["gap_spread_mm"]))
-            # the spin is the speed over the rolling radius at the ball's angle
+            # the orbital model's spin, not a state, is the speed over the
+            # rolling radius at the ball's angle
+            with cagefree.Simulation(b, ball_model="orbital") as s:
+                got = s.record_balls(0.02, 20000)
             for k in (0, len(got) // 2, len(got) - 1):
                 for j in range(14):
                     rho = b.rolling_radius(got.angle[k][j])

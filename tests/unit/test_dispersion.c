@@ -137,10 +137,15 @@ static void test_gap_spread(void **state)
 
 /* The spread of the fourteen balls' run over SPREAD_DURATION, advanced in
  * `calls` equal calls, after each of which an option is set to its own
- * value: a restart from the caller's time, inside the last step. */
+ * value: a restart from the caller's time, inside the last step. The
+ * orbital ball model: its trajectory moves with the steps it takes only at
+ * the integrator's tolerance, while the spin model's stick-slip switches
+ * amplify a restart's other steps (0.08 % here), which would hide the
+ * bookkeeping this checks. */
 static double spread_with_restarts(const cf_bearing *b, int calls)
 {
     cf_sim_def def = cf_sim_default_def();
+    def.ball_model = CF_BALL_MODEL_ORBITAL;
     cf_sim *s = sim_of(b, &def);
     for (int k = 1; k <= calls; k++) {
         assert_int_equal(cf_sim_advance(s, k * SPREAD_DURATION / calls), CF_OK);
@@ -185,9 +190,9 @@ static void test_gap_spread_even(void **state)
     cf_bearing_free(b);
 }
 
-/* The spin is the orbital speed over the rolling radius that the public
- * geometry gives at the ball's angle: R on the groove, Delta r' on the
- * recess. The balls are placed so that some stand on the recess edges;
+/* The orbital model's spin, which is not a state: the orbital speed over
+ * the rolling radius that the public geometry gives at the ball's angle, R
+ * on the groove, Delta r' on the recess. The balls are placed so that some stand on the recess edges;
  * 1e-12: the getter reads the radius at the unwrapped angle, the geometry
  * at the wrapped one, which differ by ulps of 2 pi. */
 static void test_spin(void **state)
@@ -197,6 +202,7 @@ static void test_spin(void **state)
     int n = (int)bearing_value(b, CF_PARAM_BALL_COUNT);
     double R = 0.5 * bearing_value(b, CF_PARAM_BALL_DIAMETER);
     cf_sim_def def = cf_sim_default_def();
+    def.ball_model = CF_BALL_MODEL_ORBITAL;
     def.first_ball_angle = 3.0 * PI / 2.0 - 0.05; /* ball 0 on the recess */
     cf_sim *s = sim_of(b, &def);
     assert_int_equal(cf_sim_advance(s, 0.002), CF_OK);

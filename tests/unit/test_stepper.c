@@ -150,36 +150,73 @@ static void test_conventional_speed(void **state)
     cf_bearing_free(b);
 }
 
-/* The time through the damaged recess of a ball that stays loaded in it
- * (a near-conformal outer groove makes the sink H small) equals the integral
- * of r_m dphi / V(phi) over [psi_1, psi_4) with V of eq 2.2, computed here by
- * the midpoint rule on 4000 panels (error ~1e-7 relative, V being smooth
- * but for the square-root ends of the ellipse). 1 %: the ball lags its
- * target by the traction's slip and by the time the traction needs to
- * bring it down to V_2 at the entry, which the paper's pure rolling omits. */
-static void test_recess_passage(void **state)
+/* The time a ball that stays loaded in the damaged recess (a near-conformal
+ * outer groove makes the sink H small) takes through it under one ball
+ * model, simulated, and the integral of r_m dphi / v(phi) over
+ * [psi_1, psi_4) by the midpoint rule on 4000 panels (error ~1e-7
+ * relative, v being smooth but for the square-root ends of the ellipse),
+ * v(phi) = V(phi) of eq 2.2 times `rolling`'s factor at the rolling radius
+ * rho(phi) there. */
+static void passage_time(cf_ball_model model, double (*rolling)(double rho, double R),
+                         double *simulated, double *predicted)
 {
-    (void)state;
     cf_bearing *b = paper_bearing();
     assert_int_equal(cf_bearing_set(b, CF_PARAM_OUTER_GROOVE_RATIO, 0.501), CF_OK);
     cf_sim *s = new_sim(b);
     cf_sim_set(s, CF_SIM_RADIAL_LOAD, 2000.0); /* every ball at the bottom loaded */
+    cf_sim_set(s, CF_SIM_BALL_MODEL, model);
     passage p = {7, 0.0, 0.0};
     cf_sim_set_event_callback(s, on_passage, &p);
     assert_int_equal(cf_sim_advance(s, 0.03), CF_OK);
     assert_true(p.leave > p.enter && p.enter > 0.0);
-    double psi[4], dm, t = 0.0;
+    double psi[4], dm, dw, t = 0.0;
     cf_geom_boundaries(b, psi);
     cf_bearing_get(b, CF_PARAM_PITCH_DIAMETER, &dm);
+    cf_bearing_get(b, CF_PARAM_BALL_DIAMETER, &dw);
     int panels = 4000;
     for (int i = 0; i < panels; i++) {
-        double phi = psi[0] + (psi[3] - psi[0]) * (i + 0.5) / panels, v;
+        double phi = psi[0] + (psi[3] - psi[0]) * (i + 0.5) / panels, v, rho;
         assert_int_equal(cf_geom_ball_speed(b, 1800 * RPM, phi, &v), CF_OK);
-        t += 0.5 * dm * (psi[3] - psi[0]) / panels / v;
+        assert_int_equal(cf_geom_rolling_radius(b, phi, &rho), CF_OK);
+        t += 0.5 * dm * (psi[3] - psi[0]) / panels / (v * rolling(rho, 0.5 * dw));
     }
-    assert_rel(p.leave - p.enter, t, 0.01);
+    *simulated = p.leave - p.enter;
+    *predicted = t;
     cf_sim_free(s);
     cf_bearing_free(b);
+}
+
+/* Eq 2.2 itself: the ball keeps its spin and its speed follows rho / R. */
+static double keeps_spin(double rho, double R)
+{
+    (void)rho;
+    (void)R;
+    return 1.0;
+}
+
+/* A ball that rolls without slip on the inner race (at R from its spin
+ * axis, surface speed 2 V_1) and on the recess edges (at rho): its spin is
+ * 2 V_1 / (R + rho) and its speed rho times that, 2 R / (R + rho) times
+ * eq 2.2's V_1 rho / R. */
+static double rolls_on_both(double rho, double R) { return 2.0 * R / (R + rho); }
+
+/* Under the orbital model the ball follows eq 2.2; under the spin model it
+ * rolls on both contacts and is faster on the edges (6.4 against 6.7 ms).
+ * 1 %: the ball lags its target by the time the traction needs to bring it
+ * down at the entry (and, orbital, by the tanh traction's slip), which
+ * pure rolling omits. The two predictions differ by 4 %, so each test
+ * tells the models apart. */
+static void test_recess_passage(void **state)
+{
+    (void)state;
+    double orbital, eq22, spin, both;
+    passage_time(CF_BALL_MODEL_ORBITAL, keeps_spin, &orbital, &eq22);
+    passage_time(CF_BALL_MODEL_SPIN, rolls_on_both, &spin, &both);
+    print_message("through the recess: orbital %.4g s (eq 2.2: %.4g), spin %.4g s "
+                  "(rolling on both contacts: %.4g)\n", orbital, eq22, spin, both);
+    assert_rel(orbital, eq22, 0.01);
+    assert_rel(spin, both, 0.01);
+    assert_true(fabs(both - eq22) > 0.03 * eq22);
 }
 
 typedef struct crossings {
@@ -275,9 +312,12 @@ static double spectrum_peak(cf_bearing *b, double axial_load, double *df)
     return (double)best * *df;
 }
 
-/* Evenly spaced balls on an undamaged, vanishingly short recess: the ring is
- * excited only by the balls passing through the load zone, at BPFO and its
- * harmonics. Under a light axial load (1.25 F_r tan alpha: about half the
+/* Evenly spaced balls on an undamaged recess, vanishingly short and narrow:
+ * the ring is excited only by the balls passing through the load zone, at
+ * BPFO and its harmonics. (A recess 1 um long but of its full width would
+ * still unload each ball for the 0.4 us it takes to pass it, the point
+ * contact falling into it: an impulse of some 1e-4 N s a pass that rings
+ * the contact resonance, which a step longer than the passage steps over.) Under a light axial load (1.25 F_r tan alpha: about half the
  * balls loaded, the classic varying-compliance setting) the largest line is
  * BPFO itself; under the default, twice that, every ball is loaded, the
  * fundamental is weak and the ring's contact resonance near 1.9 kHz lifts
@@ -289,6 +329,7 @@ static void test_bpfo_peak(void **state)
     cf_bearing *b = paper_bearing();
     assert_int_equal(cf_bearing_set(b, CF_PARAM_DAMAGE_WIDTH, 0.0), CF_OK);
     assert_int_equal(cf_bearing_set(b, CF_PARAM_RECESS_LENGTH, 1e-6), CF_OK);
+    assert_int_equal(cf_bearing_set(b, CF_PARAM_RECESS_WIDTH, 1e-6), CF_OK);
     double bpfo, df, alpha;
     cf_geom_frequency(b, CF_FREQ_BPFO, 1800 * RPM, &bpfo);
     cf_bearing_get(b, CF_PARAM_CONTACT_ANGLE, &alpha);
@@ -361,6 +402,12 @@ static void ring_at(cf_bearing *b, int integrator, double step, double rtol, int
                     double t, double out[3])
 {
     cf_sim *s = new_sim(b);
+    /* the orbital ball model: its run converges to the last digits as the
+     * tolerance tightens, which these tests of the integrators measure; the
+     * spin model's stick-slip switches, decided on margins near 0, leave it
+     * sensitive to rounding at about 1e-5 of the ring's displacement
+     * (docs/model.md, "Traction") */
+    assert_int_equal(cf_sim_set(s, CF_SIM_BALL_MODEL, CF_BALL_MODEL_ORBITAL), CF_OK);
     assert_int_equal(cf_sim_set(s, CF_SIM_INTEGRATOR, integrator), CF_OK);
     assert_int_equal(cf_sim_set(s, CF_SIM_STEP, step), CF_OK);
     assert_int_equal(cf_sim_set(s, CF_SIM_RTOL, rtol), CF_OK);
