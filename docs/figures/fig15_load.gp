@@ -14,11 +14,11 @@ set multiplot layout 3,1 title 'Fig. 15: vertical acceleration at 1800 r/min aga
 set xlabel 'time after 0.2 s (s)'
 set ylabel 'a_y (m/s^2)'
 unset key
-set yrange [-103:103]
-set title '1800 r/min, F_r = 300 N: over 1 s, rms 27.2 m/s^2, peak 87.9 m/s^2 (the paper measured 1.20-1.50 "mm/s^2")'
+set yrange [-107:107]
+set title '1800 r/min, F_r = 300 N: over 1 s, rms 27.7 m/s^2, peak 87.9 m/s^2 (the paper measured 1.20-1.50 "mm/s^2")'
 plot 'fig15_16_traces.csv' skip 1 using 1:2 with lines lw 0.8 lc rgb '#3060b0'
-set title '1800 r/min, F_r = 500 N: over 1 s, rms 22.9 m/s^2, peak 87.0 m/s^2 (the paper measured 1.25-1.45 "mm/s^2")'
+set title '1800 r/min, F_r = 500 N: over 1 s, rms 23.3 m/s^2, peak 93.8 m/s^2 (the paper measured 1.25-1.45 "mm/s^2")'
 plot 'fig15_16_traces.csv' skip 1 using 1:4 with lines lw 0.8 lc rgb '#3060b0'
-set title '1800 r/min, F_r = 800 N: over 1 s, rms 22.1 m/s^2, peak 93.7 m/s^2 (the paper measured 1.15-1.35 "mm/s^2")'
+set title '1800 r/min, F_r = 800 N: over 1 s, rms 23.3 m/s^2, peak 97.5 m/s^2 (the paper measured 1.15-1.35 "mm/s^2")'
 plot 'fig15_16_traces.csv' skip 1 using 1:3 with lines lw 0.8 lc rgb '#3060b0'
 unset multiplot

@@ -14,11 +14,11 @@ set multiplot layout 3,1 title 'Fig. 16: vertical acceleration at 500 N against 
 set xlabel 'time after 0.2 s (s)'
 set ylabel 'a_y (m/s^2)'
 unset key
-set yrange [-417:417]
-set title '1800 r/min, F_r = 500 N: over 1 s, rms 22.9 m/s^2, peak 87.0 m/s^2 (the paper measured 1.25-1.45 "mm/s^2")'
+set yrange [-440:440]
+set title '1800 r/min, F_r = 500 N: over 1 s, rms 23.3 m/s^2, peak 93.8 m/s^2 (the paper measured 1.25-1.45 "mm/s^2")'
 plot 'fig15_16_traces.csv' skip 1 using 1:4 with lines lw 0.8 lc rgb '#3060b0'
-set title '3000 r/min, F_r = 500 N: over 1 s, rms 51.7 m/s^2, peak 159.2 m/s^2 (the paper measured 1.55-1.75 "mm/s^2")'
+set title '3000 r/min, F_r = 500 N: over 1 s, rms 54.2 m/s^2, peak 178.6 m/s^2 (the paper measured 1.55-1.75 "mm/s^2")'
 plot 'fig15_16_traces.csv' skip 1 using 1:5 with lines lw 0.8 lc rgb '#3060b0'
-set title '8000 r/min, F_r = 500 N: over 1 s, rms 137.9 m/s^2, peak 379.2 m/s^2 (the paper measured 1.70-2.30 "mm/s^2")'
+set title '8000 r/min, F_r = 500 N: over 1 s, rms 145.3 m/s^2, peak 400.3 m/s^2 (the paper measured 1.70-2.30 "mm/s^2")'
 plot 'fig15_16_traces.csv' skip 1 using 1:6 with lines lw 0.8 lc rgb '#3060b0'
 unset multiplot

@@ -109,7 +109,7 @@ typedef enum cf_sim_option {
                                        (groove-centre model only: CF_EDOM with
                                        fixed_angle); 0 (the default): none. @since 1.2 */
     CF_SIM_BALL_MODEL = 27,       /**< a cf_ball_model: how the balls move (default
-                                       CF_BALL_MODEL_ORBITAL). @since 1.2 */
+                                       CF_BALL_MODEL_SPIN). @since 1.2 */
     CF_SIM_TRACTION = 28,         /**< a cf_traction: the friction law at the race
                                        contacts of CF_BALL_MODEL_SPIN (default
                                        CF_TRACTION_COULOMB); the other ball models
@@ -129,7 +129,7 @@ typedef enum cf_sim_option {
 typedef enum cf_ball_model {
     CF_BALL_MODEL_ORBITAL = 0, /**< each ball's orbital angle and speed, driven toward
                                     the rolling speed of eq 2.2 by tanh-regularised
-                                    traction; no spin (the 1.2 model, bit for bit) */
+                                    traction; no spin (1.1's ball motion, bit for bit) */
     CF_BALL_MODEL_SPIN = 1,    /**< orbital angle, speed and spin: traction at the inner
                                     race, the outer race or both recess edges and
                                     between touching balls acts on orbit and spin,
