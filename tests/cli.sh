@@ -83,7 +83,9 @@ sim_options="shaft_speed radial_load axial_load ring_mass damping friction slip_
     integrator step max_step rtol atol locate_events start_at_equilibrium
     ball_start first_ball_angle bunch_angle stop_time contact_model misalignment_x
     misalignment_y ring_tilts moment_x moment_y tilt_inertia
-    centrifugal gyroscopic ball_model traction restitution gravity"
+    centrifugal gyroscopic ball_model traction restitution gravity
+    housing_mass housing_stiffness housing_damping sensor_frequency sensor_damping
+    antialias_order antialias_cutoff sensor_noise sensor_seed"
 
 run params
 cp "$tmp/out" "$tmp/params"

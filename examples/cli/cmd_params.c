@@ -74,6 +74,15 @@ static const struct meaning {
     {"traction", "the spin model's: 0 Coulomb with exact stick and slip, 1 tanh over slip_speed"},
     {"restitution", "ball-ball coefficient of restitution (Hunt-Crossley); 1: elastic"},
     {"gravity", "on the balls, along -y (a horizontal shaft); 0: none"},
+    {"housing_mass", "m_h, the outer ring and its housing on the pedestal, in x and y; 0: rigid"},
+    {"housing_stiffness", "k_h, the pedestal's stiffness in x and y (with a housing)"},
+    {"housing_damping", "c_h, the pedestal's damping in x and y (with a housing)"},
+    {"sensor_frequency", "the accelerometer's mounted resonance, on the housing (or the ring); 0: ideal"},
+    {"sensor_damping", "the sensor mode's damping ratio"},
+    {"antialias_order", "the anti-aliasing Butterworth low-pass's order; 0: none"},
+    {"antialias_cutoff", "its -3 dB frequency; 0: 0.4 fs"},
+    {"sensor_noise", "rms of the Gaussian noise on each sensor sample; 0: none"},
+    {"sensor_seed", "the noise's seed: sample k's noise depends on (seed, k) alone"},
 };
 
 static const char *meaning_of(const char *name)

@@ -120,9 +120,48 @@ typedef enum cf_sim_option {
                                        2.4-2.9); below 1 the Hertz force gains Hunt and
                                        Crossley's damping, K d^1.5 (1 + 1.5 (1 - e)
                                        d' / v_in). @since 1.2 */
-    CF_SIM_GRAVITY = 30           /**< gravitational acceleration on the balls along
+    CF_SIM_GRAVITY = 30,          /**< gravitational acceleration on the balls along
                                        -y (a horizontal shaft), m/s^2, in [0, 100]
                                        (default 0; 9.81 on Earth). @since 1.2 */
+    CF_SIM_HOUSING_MASS = 31,     /**< m_h, the outer ring and its housing as one rigid
+                                       body in x and y on a pedestal, kg, in [0, 1e4];
+                                       0 (the default): rigid, standing still (the
+                                       model without a housing, bit for bit). The
+                                       balls' contacts see the inner ring's
+                                       displacement relative to it, and it carries
+                                       their reaction and the ring's damping.
+                                       Set before the first advance only, when it
+                                       turns the housing on or off. @since 1.2 */
+    CF_SIM_HOUSING_STIFFNESS = 32, /**< k_h, the pedestal's stiffness in x and y, N/m,
+                                       in [1e4, 1e12] (default 5e7) @since 1.2 */
+    CF_SIM_HOUSING_DAMPING = 33,  /**< c_h, the pedestal's viscous damping in x and y,
+                                       N s/m, in [0, 1e7] (default 2000) @since 1.2 */
+    CF_SIM_SENSOR_FREQUENCY = 34, /**< the accelerometer's mounted resonance f_s, Hz, in
+                                       [0, 1e6]: a single mode, a_out'' + 2 zeta w_s
+                                       a_out' + w_s^2 a_out = w_s^2 a of what it is
+                                       mounted on (the housing's a_y with a housing,
+                                       else the inner ring's); 0 (the default): an
+                                       ideal sensor. Set before the first advance only,
+                                       when it turns the mode on or off. @since 1.2 */
+    CF_SIM_SENSOR_DAMPING = 35,   /**< zeta, the sensor mode's damping ratio, in
+                                       [1e-3, 1] (default 0.02) @since 1.2 */
+    CF_SIM_ANTIALIAS_ORDER = 36,  /**< the order of the analog Butterworth low-pass
+                                       after the sensor, a whole number in [0, 8];
+                                       0 (the default): none. Set before the first
+                                       advance only. @since 1.2 */
+    CF_SIM_ANTIALIAS_CUTOFF = 37, /**< the low-pass's -3 dB frequency, Hz, in [0, 1e7];
+                                       0 (the default): 0.4 times the sample rate of
+                                       the record (cf_sim_record_measured): a new rate
+                                       restarts the integrator; before any record the
+                                       filter's states stand still. @since 1.2 */
+    CF_SIM_SENSOR_NOISE = 38,     /**< the rms of the Gaussian measurement noise added
+                                       to each recorded sensor sample, m/s^2, in
+                                       [0, 1e6] (default 0: none); white over the
+                                       sampled band, 0 to fs/2. @since 1.2 */
+    CF_SIM_SENSOR_SEED = 39       /**< the noise's seed, a whole number in [0, 2^53]:
+                                       sample k's noise is a function of (seed, k)
+                                       alone, so it does not depend on how a run is
+                                       split (default 0). @since 1.2 */
 } cf_sim_option;
 
 /** Ball models for CF_SIM_BALL_MODEL. @since 1.2 */
@@ -251,6 +290,11 @@ typedef int (*cf_event_fn)(const cf_event *event, void *user);
 #define CF_SAMPLE_FIELDS 10
 /* Layout of one sample: t, x, y, z (m), vx, vy, vz (m/s), ax, ay, az (m/s^2). */
 
+/** Number of doubles per sample in cf_sim_record_measured's buffer. @since 1.2 */
+#define CF_MEASURED_FIELDS 15
+/* Layout: cf_sim_record's ten, then the housing's hx, hy (m), hax, hay
+ * (m/s^2), 0 for a rigid one, and the sensor's output (m/s^2). */
+
 /**
  * A simulation's options as one value: every cf_sim_option as a field, in
  * key order, in its SI unit. Whole-number options (integrator, flags, start
@@ -292,6 +336,15 @@ typedef struct cf_sim_def {
     double traction;             /**< CF_SIM_TRACTION, a cf_traction @since 1.2 */
     double restitution;          /**< CF_SIM_RESTITUTION @since 1.2 */
     double gravity;              /**< CF_SIM_GRAVITY, m/s^2 @since 1.2 */
+    double housing_mass;         /**< CF_SIM_HOUSING_MASS, kg (0: rigid) @since 1.2 */
+    double housing_stiffness;    /**< CF_SIM_HOUSING_STIFFNESS, N/m @since 1.2 */
+    double housing_damping;      /**< CF_SIM_HOUSING_DAMPING, N s/m @since 1.2 */
+    double sensor_frequency;     /**< CF_SIM_SENSOR_FREQUENCY, Hz (0: ideal) @since 1.2 */
+    double sensor_damping;       /**< CF_SIM_SENSOR_DAMPING @since 1.2 */
+    double antialias_order;      /**< CF_SIM_ANTIALIAS_ORDER (0: none) @since 1.2 */
+    double antialias_cutoff;     /**< CF_SIM_ANTIALIAS_CUTOFF, Hz (0: 0.4 fs) @since 1.2 */
+    double sensor_noise;         /**< CF_SIM_SENSOR_NOISE, m/s^2 rms @since 1.2 */
+    double sensor_seed;          /**< CF_SIM_SENSOR_SEED @since 1.2 */
 } cf_sim_def;
 
 /**
@@ -420,6 +473,22 @@ CF_API int cf_sim_advance(cf_sim *s, double t_end);
  */
 CF_API int cf_sim_record(cf_sim *s, double t_end, double fs, double *buf, size_t capacity,
                          size_t *written);
+
+/**
+ * cf_sim_record with the measurement beside the ring: each sample holds
+ * CF_MEASURED_FIELDS doubles, cf_sim_record's ten (the inner ring's, in
+ * absolute coordinates), then the housing's displacement hx, hy (m) and
+ * acceleration hax, hay (m/s^2), 0 when it is rigid (CF_SIM_HOUSING_MASS
+ * 0), then the sensor's output (m/s^2): the acceleration along y of what it
+ * is mounted on (the housing, or the inner ring without one) through the
+ * sensor's mode (CF_SIM_SENSOR_FREQUENCY) and the anti-aliasing low-pass
+ * (CF_SIM_ANTIALIAS_ORDER), sampled at t = k / fs, plus sample k's noise
+ * (CF_SIM_SENSOR_NOISE). Records and plain records share one sample grid;
+ * the samples do not depend on how the run is split into calls, bitwise.
+ * @return as cf_sim_record. @since 1.2
+ */
+CF_API int cf_sim_record_measured(cf_sim *s, double t_end, double fs, double *buf,
+                                  size_t capacity, size_t *written);
 
 /** A per-ball quantity at the current state. */
 CF_API int cf_sim_ball(const cf_sim *s, int ball, cf_ball_quantity q, double *value);

@@ -131,6 +131,15 @@ static const field sim_def_fields[] = {
     FIELD(cf_sim_def, traction, CF_FIELD_DOUBLE),
     FIELD(cf_sim_def, restitution, CF_FIELD_DOUBLE),
     FIELD(cf_sim_def, gravity, CF_FIELD_DOUBLE),
+    FIELD(cf_sim_def, housing_mass, CF_FIELD_DOUBLE),
+    FIELD(cf_sim_def, housing_stiffness, CF_FIELD_DOUBLE),
+    FIELD(cf_sim_def, housing_damping, CF_FIELD_DOUBLE),
+    FIELD(cf_sim_def, sensor_frequency, CF_FIELD_DOUBLE),
+    FIELD(cf_sim_def, sensor_damping, CF_FIELD_DOUBLE),
+    FIELD(cf_sim_def, antialias_order, CF_FIELD_DOUBLE),
+    FIELD(cf_sim_def, antialias_cutoff, CF_FIELD_DOUBLE),
+    FIELD(cf_sim_def, sensor_noise, CF_FIELD_DOUBLE),
+    FIELD(cf_sim_def, sensor_seed, CF_FIELD_DOUBLE),
 };
 
 static const field static_fields[] = {

@@ -145,6 +145,10 @@ void cfi_model_pose(const cfi_model *d, const double *y, double pose[CFI_POSE])
     pose[2] = pos[2];
     pose[3] = tilt[0];
     pose[4] = tilt[1];
+    if (d->state.housing) {
+        pose[0] -= y[d->state.housing_pos];
+        pose[1] -= y[d->state.housing_pos + 1];
+    }
 }
 
 cfi_ball_contact cfi_ball_contact_held(const cfi_model *d, const double *pose, double phi,
@@ -484,6 +488,35 @@ static void spin_balls(const cfi_model *d, const per_eval *e, const half_angle *
     }
 }
 
+/* The outer ring and its housing in x and y on the pedestal: the balls'
+ * reaction (their force on the inner ring, its loads taken out of f) and
+ * the bearing's damping, which acts between the rings, against the
+ * pedestal's spring and damper. Gravity is not applied, as it is not to the
+ * inner ring: F_r stands for the ring's own load, and the housing's weight
+ * is carried by its pedestal before the run. */
+static void housing_rhs(const cfi_model *d, const double *y, const double *f, double *dydt)
+{
+    const cfi_state_layout *L = &d->state;
+    const double *vel = y + L->ring_vel, *pos = y + L->housing_pos, *rate = y + L->housing_vel;
+    const double balls[2] = {f[0], f[1] + d->radial_load};
+    for (int i = 0; i < 2; i++) {
+        double drag = d->damping * (vel[i] - rate[i]);
+        dydt[L->ring_vel + i] = (f[i] - drag) / d->ring_mass;
+        dydt[L->housing_pos + i] = rate[i];
+        dydt[L->housing_vel + i] = (drag - balls[i] - d->housing_stiffness * pos[i] -
+                                    d->housing_damping * rate[i]) /
+                                   d->housing_mass;
+    }
+}
+
+/* The acceleration along y of what the sensor is mounted on: the housing,
+ * or the inner ring in a rigid one. */
+static double mounted_accel(const cfi_model *d, const double *dydt)
+{
+    const cfi_state_layout *L = &d->state;
+    return dydt[(L->housing ? L->housing_vel : L->ring_vel) + 1];
+}
+
 int cfi_model_rhs(double t, const double *y, double *dydt, void *ctx)
 {
     (void)t;
@@ -504,12 +537,26 @@ int cfi_model_rhs(double t, const double *y, double *dydt, void *ctx)
         dydt[L->ring_pos + i] = vel[i];
         dydt[L->ring_vel + i] = (f[i] - d->damping * vel[i]) / d->ring_mass;
     }
+    if (L->housing)
+        housing_rhs(d, y, f, dydt);
     for (int i = 0; L->tilts && i < 2; i++) {
         double rate = y[L->tilt_rate + i];
         dydt[L->ring_tilt + i] = rate;
         dydt[L->tilt_rate + i] = (f[3 + i] - d->tilt_damping * rate) / d->tilt_inertia;
     }
+    if (L->sensor_states)
+        cfi_sensor_rhs(&d->sensor, mounted_accel(d, dydt), y + L->sensor, dydt + L->sensor);
     return 0;
+}
+
+void cfi_model_measure(const cfi_model *d, const double *y, const double *dydt, double out[5])
+{
+    const cfi_state_layout *L = &d->state;
+    for (int i = 0; i < 2; i++) {
+        out[i] = L->housing ? y[L->housing_pos + i] : 0.0;
+        out[2 + i] = L->housing ? dydt[L->housing_vel + i] : 0.0;
+    }
+    out[4] = cfi_sensor_output(&d->sensor, mounted_accel(d, dydt), y + L->sensor);
 }
 
 /* Pair j's margin: while it touches, mu F R less its torque where stuck,

@@ -54,7 +54,8 @@ static void build_balls(cfi_model *m, const double *opt, double alpha)
     m->ball_model = (cf_ball_model)opt[CF_SIM_BALL_MODEL];
     int spins = m->ball_model == CF_BALL_MODEL_SPIN;
     m->stick_slip = spins && opt[CF_SIM_TRACTION] == CF_TRACTION_COULOMB;
-    m->state = cfi_state_layout_of(m->n, m->free_tilts, spins);
+    m->state = cfi_state_layout_with(m->n, m->free_tilts, spins, m->housing_mass > 0.0,
+                                     cfi_sensor_states(&m->sensor));
     m->impact_damping = 1.5 * (1.0 - opt[CF_SIM_RESTITUTION]);
     m->gravity = opt[CF_SIM_GRAVITY];
     m->ball_inertia = 0.4 * m->ball_mass * m->ball_r * m->ball_r;
@@ -110,8 +111,26 @@ int cfi_model_build(cfi_model *m, const double *opt)
                         ? opt[CF_SIM_AXIAL_LOAD]
                         : AUTO_AXIAL_FACTOR * m->radial_load * tan(alpha);
     m->slip_speed = opt[CF_SIM_SLIP_SPEED];
+    m->housing_mass = opt[CF_SIM_HOUSING_MASS];
+    m->housing_stiffness = opt[CF_SIM_HOUSING_STIFFNESS];
+    m->housing_damping = opt[CF_SIM_HOUSING_DAMPING];
+    m->sensor = cfi_sensor_of(opt, m->record_rate);
     build_balls(m, opt, alpha);
     return CF_OK;
+}
+
+int cfi_model_set_rate(cfi_model *m, double fs)
+{
+    double was = m->sensor.omega_c;
+    m->record_rate = fs;
+    cfi_sensor_follow_rate(&m->sensor, fs);
+    return m->sensor.omega_c != was;
+}
+
+int cfi_model_same_layout(const cfi_state_layout *a, const cfi_state_layout *b)
+{
+    return a->tilts == b->tilts && a->spins == b->spins && a->housing == b->housing &&
+           a->sensor_states == b->sensor_states;
 }
 
 void cfi_model_fill_atol(const cfi_model *m, double atol, double *tol)
@@ -131,6 +150,12 @@ void cfi_model_fill_atol(const cfi_model *m, double atol, double *tol)
     }
     for (int j = 0; L->spins && j < m->n; j++) /* the speed's error on the surface */
         tol[L->ball_spin + j] = atol * VELOCITY_SCALE / m->ball_r;
+    for (int i = 0; L->housing && i < 2; i++) {
+        tol[L->housing_pos + i] = atol;
+        tol[L->housing_vel + i] = atol * VELOCITY_SCALE;
+    }
+    /* the acceleration's error at the same frequency */
+    cfi_sensor_fill_atol(&m->sensor, atol * VELOCITY_SCALE * VELOCITY_SCALE, tol + L->sensor);
 }
 
 void cfi_model_event_directions(const cfi_model *m, int *dir)
@@ -150,6 +175,24 @@ static void start_tilts(const cfi_model *m, double *y, const double *tilt)
     }
 }
 
+/* A housing starts at rest, at its static deflection under the balls'
+ * reaction, which balances F_r at the ring's equilibrium (the radial load
+ * is the only one in x and y: (0, -F_r / k_h)), or at 0 with the ring. The
+ * ring stands at its pose relative to it. The sensor chain starts at rest:
+ * at the equilibrium what it is mounted on does not accelerate. */
+static void start_bodies(const cfi_model *m, double *y, int at_equilibrium)
+{
+    const cfi_state_layout *L = &m->state;
+    for (int i = 0; L->housing && i < 2; i++) {
+        double h = at_equilibrium && i == 1 ? -m->radial_load / m->housing_stiffness : 0.0;
+        y[L->housing_pos + i] = h;
+        y[L->housing_vel + i] = 0.0;
+        y[L->ring_pos + i] += h;
+    }
+    for (int i = 0; i < L->sensor_states; i++)
+        y[L->sensor + (size_t)i] = 0.0;
+}
+
 int cfi_model_start(cfi_model *m, double *y, int at_equilibrium)
 {
     const cfi_state_layout *L = &m->state;
@@ -160,6 +203,7 @@ int cfi_model_start(cfi_model *m, double *y, int at_equilibrium)
             return rc;
         memcpy(y + L->ring_pos, pose, 3 * sizeof *y);
     }
+    start_bodies(m, y, at_equilibrium);
     start_tilts(m, y, at_equilibrium ? pose + 3 : NULL);
     for (int j = 0; j < m->n; j++) {
         cfi_raceway r = cfi_raceway_at(&m->recess, y[L->ball_angle + j]);
@@ -274,7 +318,8 @@ static int update_regions(cfi_model *m, const cfi_step_end *end)
  * long before its state overflows. */
 static int ring_in_bearing(const cfi_model *m, const double *y)
 {
-    const double *pos = y + m->state.ring_pos, limit = 2.0 * m->ball_r;
+    double pos[CFI_POSE], limit = 2.0 * m->ball_r;
+    cfi_model_pose(m, y, pos);
     return fabs(pos[0]) < limit && fabs(pos[1]) < limit && fabs(pos[2]) < limit;
 }
 

@@ -15,6 +15,7 @@
 
 #include "model/ball_balance.h"
 #include "model/contact.h"
+#include "model/sensor.h"
 #include "model/state.h"
 #include "model/stiffness_internal.h"
 
@@ -69,6 +70,12 @@ typedef struct cfi_model {
     cfi_pair *pairs;         /* n, owned by the caller */
     int *regions;            /* n: each ball's cf_region at the last accepted step */
     cfi_grip *grips;         /* n: each ball's race contacts at the last accepted step */
+    /* with a housing (state.housing): its mass, its pedestal's stiffness and
+     * damping, kg, N/m, N s/m */
+    double housing_mass, housing_stiffness, housing_damping;
+    cfi_sensor sensor;       /* the measurement chain */
+    double record_rate;      /* Hz, the driver's sample rate, which an automatic cutoff
+                              * follows; 0 before any record */
 } cfi_model;
 
 /* The contact of one ball with the rings at a pose of the ring. */
@@ -103,6 +110,14 @@ void cfi_model_init(cfi_model *m, const cf_bearing *b, cfi_discrete state);
 /* The constants of the right-hand side from the bearing and the options
  * (opt indexed by cf_sim_option). CF_OK, or the refusal of a stiffness. */
 int cfi_model_build(cfi_model *m, const double *opt);
+
+/* The driver records at fs (Hz) from now on: whether the sensor chain's
+ * right-hand side changed with it (an automatic cutoff). */
+int cfi_model_set_rate(cfi_model *m, double fs);
+
+/* Whether two layouts hold the same blocks: a state of one is a state of
+ * the other. */
+int cfi_model_same_layout(const cfi_state_layout *a, const cfi_state_layout *b);
 
 /* Per-component absolute tolerances for an error of atol (m) in the ring's
  * displacement. */
@@ -156,9 +171,14 @@ int cfi_model_balls_apart(const cfi_model *m, const double *y);
 
 /* dynamics.c */
 
-/* The ring's pose (contact.h) in state y: its displacement, and its tilts,
- * held or free. */
+/* The ring's pose (contact.h) in state y: its displacement relative to the
+ * outer ring (which moves with a housing), and its tilts, held or free. */
 void cfi_model_pose(const cfi_model *m, const double *y, double pose[CFI_POSE]);
+
+/* What a sample measures of state y with rates dydt (the right-hand side
+ * there): the housing's hx, hy, hax, hay (0 when rigid) and the sensor
+ * chain's output, noise aside, into out[5]. */
+void cfi_model_measure(const cfi_model *m, const double *y, const double *dydt, double out[5]);
 
 /* The contact of a ball at phi with the rings at a pose of the ring, the
  * ball orbiting at the rolling speed of where it stands. */

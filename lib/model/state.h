@@ -10,11 +10,17 @@
  *   tilt_rate  and their rates (rad/s)
  *   ball_spin  the spin ball model only: each ball's spin about its rolling
  *              axis (rad/s, positive rolling it forward on the outer race)
+ *   housing    with a housing only (housing_mass > 0): the outer ring and
+ *              its housing's x, y (m) and their velocities (m/s)
+ *   sensor     with a sensor mode or an anti-aliasing filter only: the
+ *              sensor chain's linear states (sensor.h), in m/s^2 and their
+ *              rates
  * Balls keep their order: ball j+1 is ahead of ball j, ball 0 ahead of N-1.
  * A block added later (a ball's place in the groove) gets its own offset
- * here; code that indexes through the layout is unchanged by it. The tilts
- * and then the spins come after the balls, so that a ring with its tilts
- * held and balls without spin has 1.1's layout.
+ * here; code that indexes through the layout is unchanged by it. The tilts,
+ * the spins, the housing and the sensor come after the balls in that order,
+ * so that a ring with its tilts held and balls without spin has 1.1's layout
+ * and each block added later leaves the layouts without it as they were.
  *
  * Events, CFI_SLOTS_PER_BALL functions per ball, ball j's at
  * cfi_event_index(j, slot): its approach to the rings, its crossings of the
@@ -32,6 +38,10 @@
 /* Doubles of the ring, of its free tilts and of each ball. */
 enum { CFI_RING_STATES = 6, CFI_TILT_STATES = 4, CFI_BALL_STATES = 2, CFI_SPIN_STATES = 1 };
 
+/* Doubles of the housing, and the most the sensor chain can have: its mode
+ * (2) and an anti-aliasing filter of the highest order (sensor.h). */
+enum { CFI_HOUSING_STATES = 4, CFI_SENSOR_MAX_STATES = 10 };
+
 typedef struct cfi_state_layout {
     int balls;
     int tilts;         /* the tilts are states */
@@ -44,27 +54,46 @@ typedef struct cfi_state_layout {
     size_t tilt_rate;  /* 2, with tilts */
     size_t ball_spin;  /* balls, with spins */
     size_t size;       /* doubles in all */
+    int housing;       /* the housing is a body */
+    size_t housing_pos; /* 2, with a housing */
+    size_t housing_vel; /* 2, with a housing */
+    size_t sensor;     /* the sensor chain's first, sensor_states of them */
+    int sensor_states;
 } cfi_state_layout;
 
-static inline cfi_state_layout cfi_state_layout_of(int balls, int tilts, int spins)
+/* The layout with every block: tilts, spins, housing (flags), and the
+ * sensor chain's count of states. */
+static inline cfi_state_layout cfi_state_layout_with(int balls, int tilts, int spins,
+                                                     int housing, int sensor_states)
 {
     size_t n = (size_t)balls, end = CFI_RING_STATES + CFI_BALL_STATES * n;
     size_t spin = end + (tilts ? CFI_TILT_STATES : 0);
+    size_t body = spin + (spins ? CFI_SPIN_STATES * n : 0);
+    size_t sensor = body + (housing ? CFI_HOUSING_STATES : 0);
     return (cfi_state_layout){balls,    tilts,    spins,
                               0,        3,        CFI_RING_STATES,
                               CFI_RING_STATES + n, end, end + 2,
-                              spin,     spin + (spins ? CFI_SPIN_STATES * n : 0)};
+                              spin,     sensor + (size_t)sensor_states,
+                              housing,  body,     body + 2,
+                              sensor,   sensor_states};
+}
+
+/* The layout without a housing or a sensor chain. */
+static inline cfi_state_layout cfi_state_layout_of(int balls, int tilts, int spins)
+{
+    return cfi_state_layout_with(balls, tilts, spins, 0, 0);
 }
 
 /* The most doubles a state of this many balls can need. */
 static inline size_t cfi_state_max_size(int balls)
 {
-    return cfi_state_layout_of(balls, 1, 1).size;
+    return cfi_state_layout_with(balls, 1, 1, 1, CFI_SENSOR_MAX_STATES).size;
 }
 
 /* The same for the largest ball count, for buffers on the stack. */
 #define CFI_STATE_MAX                                                                     \
-    (CFI_RING_STATES + (CFI_BALL_STATES + CFI_SPIN_STATES) * CFI_MAX_BALLS + CFI_TILT_STATES)
+    (CFI_RING_STATES + (CFI_BALL_STATES + CFI_SPIN_STATES) * CFI_MAX_BALLS + CFI_TILT_STATES + \
+     CFI_HOUSING_STATES + CFI_SENSOR_MAX_STATES)
 
 /* The event functions of one ball. */
 typedef enum cfi_event_slot {

@@ -166,9 +166,20 @@ void cfi_sim_sample(const cf_sim *s, double t, const double *y, double *deriv, d
     }
 }
 
+/* A measured sample: the ring's, then the housing's and the sensor's
+ * (cfi_model_measure), the sensor with sample k's noise. */
+static void sample_measured(const cf_sim *s, unsigned long long k, double t, const double *y,
+                            double *row)
+{
+    cfi_sim_sample(s, t, y, s->deriv, row);
+    cfi_model_measure(&s->model, y, s->deriv, row + CF_SAMPLE_FIELDS);
+    row[CF_MEASURED_FIELDS - 1] += cfi_sensor_noise(&s->model.sensor, k);
+}
+
 typedef struct recorder {
     double *buf;
     size_t capacity, written;
+    size_t width; /* CF_SAMPLE_FIELDS or CF_MEASURED_FIELDS */
 } recorder;
 
 static double sample_time(const cf_sim *s, unsigned long long k)
@@ -198,9 +209,12 @@ static int record_due(cf_sim *s, recorder *r, double t1)
         const double *y = state_at(s, tk, s->work);
         if (!y)
             return CF_ENONFINITE; /* no dense output covers tk: cannot happen */
-        double *row = r->buf + CF_SAMPLE_FIELDS * r->written;
-        cfi_sim_sample(s, tk, y, s->deriv, row);
-        if (!cfi_all_finite(row, CF_SAMPLE_FIELDS))
+        double *row = r->buf + r->width * r->written;
+        if (r->width == CF_MEASURED_FIELDS)
+            sample_measured(s, s->next_k, tk, y, row);
+        else
+            cfi_sim_sample(s, tk, y, s->deriv, row);
+        if (!cfi_all_finite(row, r->width))
             return CF_ENONFINITE;
     }
     return CF_OK;
@@ -277,7 +291,9 @@ int cf_sim_advance(cf_sim *s, double t_end)
     return rc;
 }
 
-/* A new rate starts a new grid at the caller's time. */
+/* A new rate starts a new grid at the caller's time; a filter whose cutoff
+ * follows the rate restarts the integrator there, as a change of options
+ * does. */
 static void set_grid(cf_sim *s, double fs)
 {
     if (fs == s->fs)
@@ -285,10 +301,12 @@ static void set_grid(cf_sim *s, double fs)
     s->fs = fs;
     s->grid_origin = s->now;
     s->next_k = 0;
+    if (cfi_model_set_rate(&s->model, fs))
+        s->ode_ready = 0;
 }
 
-int cf_sim_record(cf_sim *s, double t_end, double fs, double *buf, size_t capacity,
-                  size_t *written)
+static int record(cf_sim *s, double t_end, double fs, double *buf, size_t capacity,
+                  size_t *written, size_t width)
 {
     if (written)
         *written = 0;
@@ -302,10 +320,22 @@ int cf_sim_record(cf_sim *s, double t_end, double fs, double *buf, size_t capaci
     set_grid(s, fs);
     /* stop at the last sample the buffer holds, so none is lost */
     double t_full = sample_time(s, s->next_k + capacity - 1);
-    recorder r = {buf, capacity, 0};
+    recorder r = {buf, capacity, 0, width};
     rc = run(s, fmin(t_end, t_full), &r);
     *written = r.written;
     if (rc == CF_OK && t_full < t_end)
         rc = CF_EBUFSIZE;
     return rc;
+}
+
+int cf_sim_record(cf_sim *s, double t_end, double fs, double *buf, size_t capacity,
+                  size_t *written)
+{
+    return record(s, t_end, fs, buf, capacity, written, CF_SAMPLE_FIELDS);
+}
+
+int cf_sim_record_measured(cf_sim *s, double t_end, double fs, double *buf, size_t capacity,
+                           size_t *written)
+{
+    return record(s, t_end, fs, buf, capacity, written, CF_MEASURED_FIELDS);
 }

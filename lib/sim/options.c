@@ -4,6 +4,7 @@
  * look-up and the CLI's listing cannot drift apart. docs/model.md gives each
  * default's source.
  */
+#include "model/sensor.h"
 #include "sim/options.h"
 
 #define RPM (2.0 * CFI_PI / 60.0)
@@ -52,9 +53,22 @@ static const cfi_row rows[CFI_SIM_OPTION_COUNT] = {
     [CF_SIM_RESTITUTION] = {"restitution", "1", 1.0, 0.5, 1.0, 0},
     /* 0: none; ten times Earth's covers any test stand */
     [CF_SIM_GRAVITY] = {"gravity", "m/s^2", 0.0, 0.0, 100.0, 0},
+    /* 0: rigid; docs/model.md gives the pedestal's plausible values */
+    [CF_SIM_HOUSING_MASS] = {"housing_mass", "kg", 0.0, 0.0, 1e4, 0},
+    [CF_SIM_HOUSING_STIFFNESS] = {"housing_stiffness", "N/m", 5e7, 1e4, 1e12, 0},
+    [CF_SIM_HOUSING_DAMPING] = {"housing_damping", "N s/m", 2000.0, 0.0, 1e7, 0},
+    /* 0: ideal; a mounted accelerometer resonates at some 5-50 kHz */
+    [CF_SIM_SENSOR_FREQUENCY] = {"sensor_frequency", "Hz", 0.0, 0.0, 1e6, 0},
+    [CF_SIM_SENSOR_DAMPING] = {"sensor_damping", "1", 0.02, 1e-3, 1.0, 0},
+    [CF_SIM_ANTIALIAS_ORDER] = {"antialias_order", "1", 0, 0, CFI_ANTIALIAS_MAX_ORDER, 1},
+    /* 0: 0.4 fs of the record */
+    [CF_SIM_ANTIALIAS_CUTOFF] = {"antialias_cutoff", "Hz", 0.0, 0.0, 1e7, 0},
+    [CF_SIM_SENSOR_NOISE] = {"sensor_noise", "m/s^2", 0.0, 0.0, 1e6, 0},
+    /* every whole number a double holds exactly */
+    [CF_SIM_SENSOR_SEED] = {"sensor_seed", "1", 0, 0, 9007199254740992.0, 1},
 };
 
-_Static_assert(offsetof(cf_sim_def, gravity) ==
+_Static_assert(offsetof(cf_sim_def, sensor_seed) ==
                    offsetof(cf_sim_def, shaft_speed) +
                        (CFI_SIM_OPTION_COUNT - 1) * sizeof(double),
                "cf_sim_def must hold one double per cf_sim_option, in key order");

@@ -130,6 +130,9 @@ int cf_sim_set(cf_sim *s, cf_sim_option o, double value)
     cfi_model model = s->model;
     if ((rc = cfi_model_build(&model, opt)) != CF_OK)
         return rc;
+    /* nor do the housing's and the sensor chain's */
+    if (s->started && !cfi_model_same_layout(&model.state, &s->model.state))
+        return CF_EDOM;
     memcpy(s->opt, opt, sizeof opt);
     s->model = model;
     s->ode_ready = 0; /* the integrator is rebuilt at the next advance */
