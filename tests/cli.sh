@@ -496,6 +496,39 @@ check "simulate across chunks: duration fs + 1 samples" [ "$(value samples)" -eq
 check "simulate across chunks: as many rows" [ "$(rows "$csv/c.csv")" -eq 10001 ]
 check "simulate across chunks: rows on the grid" rows_ok "$csv/c.csv" 1e6
 
+# measured_ok FILE COLUMNS KEY...: the header is the ring's columns then
+# COLUMNS, every row as long, and each measure KEY printed once, the RMS of
+# its column recomputed from the CSV (1e-12, as summary_ok).
+measured_ok() {
+    file=$1 columns=$2
+    shift 2
+    [ "$(data "$file" | head -n 1)" = "$csv_header,$columns" ] || return 1
+    # shellcheck disable=SC2086
+    keys_ok "$@" || return 1
+    for key in "$@"; do
+        column=${key#rms_}
+        case $key in rms_*) ;; *) continue ;; esac
+        data "$file" | awk -F, -v col="$column" -v want="$(value "$key")" '
+            NR == 1 { for (i = 1; i <= NF; i++) if ($i == col) c = i; width = NF; next }
+            { if (NF != width) bad = 1; s += $c * $c }
+            END { got = sqrt(s / (NR - 1)); d = got - want; if (d < 0) d = -d
+                  exit bad || !c || d > 1e-12 * want }' || return 1
+    done
+}
+run simulate --duration 0.02 --set housing_mass=5 --out "$csv/h.csv"
+check "simulate with a housing runs" ran_ok
+check "simulate with a housing: its columns and measures" measured_ok "$csv/h.csv" \
+    "hx_m,hy_m,hax_m_s2,hay_m_s2" rms_hax_m_s2 rms_hay_m_s2 peak_hax_m_s2 peak_hay_m_s2
+check "simulate with a housing has no sensor measure" [ -z "$(value rms_sensor_m_s2)" ]
+run simulate --duration 0.02 --set sensor_noise=0.1 --out "$csv/s.csv"
+check "simulate with a sensor: its column and measures" measured_ok "$csv/s.csv" \
+    "sensor_m_s2" rms_sensor_m_s2 peak_sensor_m_s2
+check "simulate with a sensor alone has no housing measure" [ -z "$(value rms_hay_m_s2)" ]
+check "simulate without either has neither" sh -c "! grep -q 'hay\|sensor' '$tmp/sim'"
+run simulate --duration 0.02 --set housing_mass=5 --set sensor_frequency=30000 \
+    --set antialias_order=4 --out "$csv/hs.npy"
+check "simulate with a housing and a sensor writes .npy" ran_ok
+
 run simulate --duration 0.02 --integrator rk4
 cp "$tmp/out" "$tmp/rk4"
 check "simulate --integrator rk4 runs" ran_ok

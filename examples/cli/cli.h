@@ -214,6 +214,8 @@ typedef struct cli_command {
     const char *name;
     const char *summary; /* one line for the top-level help */
     const char *help;    /* what it prints, for `cagefree NAME --help` */
+    const char *help_more; /* NULL, or what follows help (a C string literal is held to
+                            * 4095 characters) */
     const cli_opt *opts;
     int n_opts;
     int sim_options; /* 1: --set also takes simulation options */
@@ -306,23 +308,34 @@ int cli_take_recess_table(cli_args *args, const char *path, int sim_options, cli
 int cli_load_recess_table(const char *path, cf_bearing *b, cli_error *err);
 
 /* recorder.c: a simulation recorded in chunks of one reused buffer. */
+/* The accelerations a summary follows: the ring's ax, ay, az, and of a
+ * measured record (cf_sim_record_measured) the housing's hax, hay and the
+ * sensor's output. */
+enum { CLI_RING_AXES = 3, CLI_SUMMARY_AXES = 6 };
 /* Streaming sums for the RMS and the peak of |a| per axis. */
 typedef struct cli_summary {
-    double sum_sq[3];
-    double peak[3];
+    double sum_sq[CLI_SUMMARY_AXES];
+    double peak[CLI_SUMMARY_AXES];
     size_t samples;
 } cli_summary;
-/* Takes each chunk of n samples (CF_SAMPLE_FIELDS doubles each) as it is
- * recorded; returns 0 to go on, non-zero to stop the recording. */
+/* Takes each chunk of n samples (CF_SAMPLE_FIELDS doubles each, or
+ * CF_MEASURED_FIELDS in a measured record) as it is recorded; returns 0 to
+ * go on, non-zero to stop the recording. */
 typedef int (*cli_sink)(void *user, const double *samples, size_t n);
 /* Samples per cf_sim_record call: CLI_CHUNK, or 1 for a sink that reads
  * the simulation's state at each sample (the simulation then stands at
  * the sample's time whenever the sink gets it). */
 #define CLI_CHUNK 4096
-int cli_record(cf_sim *sim, double duration, double fs, size_t chunk, cli_sink sink,
+/* How a recording is made: chunk samples a call at most, measured (1) or
+ * the ring's alone (0). */
+typedef struct cli_recording {
+    size_t chunk;
+    int measured;
+} cli_recording;
+int cli_record(cf_sim *sim, double duration, double fs, cli_recording how, cli_sink sink,
                void *user, cli_summary *sum);
 int cli_is_sim_failure(int status);
-void cli_summary_rms(const cli_summary *sum, double rms[3]);
+void cli_summary_rms(const cli_summary *sum, double rms[CLI_SUMMARY_AXES]);
 void cli_axis_key(char *key, size_t size, const char *stem, int axis);
 
 /* ranges.c: what a value may be, as help and errors say it, and the hints

@@ -161,7 +161,8 @@ void cli_help_command(cli_out *out, const cli_command *cmd)
     set_help(out, cmd);
     for (int k = 0; k < cmd->n_opts; k++)
         option_help(out, &cmd->opts[k]);
-    cli_out_printf(out, "  %-18s %s\n\n%s", "-h, --help", "print this help and exit", cmd->help);
+    cli_out_printf(out, "  %-18s %s\n\n%s%s", "-h, --help", "print this help and exit", cmd->help,
+                   cmd->help_more ? cmd->help_more : "");
 }
 
 static int run_help(const cli_args *args, cli_out *out, cli_error *err)

@@ -55,6 +55,24 @@ CLI_STATIC_OPTS(simulate_opts);
 /* One column per field of a cf_sim_record sample, in its order. */
 static const char csv_header[] =
     "t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,ax_m_s2,ay_m_s2,az_m_s2";
+/* The columns a measured sample adds (cf_sim_record_measured): the
+ * housing's, with a housing, then the sensor's, with a sensor stage. */
+static const char housing_columns[] = ",hx_m,hy_m,hax_m_s2,hay_m_s2";
+static const char sensor_columns[] = ",sensor_m_s2";
+enum { HOUSING_FIELD = CF_SAMPLE_FIELDS, HOUSING_FIELDS = 4, SENSOR_FIELD = 14 };
+
+/* What a run measures beside the ring, from its options. */
+typedef struct measuring {
+    int housing; /* housing_mass > 0 */
+    int sensor;  /* any stage of the sensor: its mode, its filter, its noise */
+} measuring;
+
+static measuring measuring_of(const cf_sim_def *d)
+{
+    return (measuring){d->housing_mass > 0.0,
+                       d->sensor_frequency > 0.0 || d->antialias_order > 0.0 ||
+                           d->sensor_noise > 0.0};
+}
 
 /* The files of a run, their options and what each holds, and its progress
  * line. */
@@ -75,6 +93,7 @@ typedef struct recording {
     int balls;        /* N */
     double *ball_row; /* with --balls: cli_ball_values(balls) doubles */
     int ball_status;  /* the first failure of cf_sim_ball */
+    measuring measure;
     cli_progress progress;
 } recording;
 
@@ -86,6 +105,35 @@ static int write_error(const recording *r)
     return 0;
 }
 
+/* A measured sample's row: the ring's fields, then those of what is
+ * measured; its length. */
+static int measured_row(const measuring *m, const double *sample, double *row)
+{
+    int n = CF_SAMPLE_FIELDS;
+    memcpy(row, sample, CF_SAMPLE_FIELDS * sizeof *row);
+    if (m->housing) {
+        memcpy(row + n, sample + HOUSING_FIELD, HOUSING_FIELDS * sizeof *row);
+        n += HOUSING_FIELDS;
+    }
+    if (m->sensor)
+        row[n++] = sample[SENSOR_FIELD];
+    return n;
+}
+
+static int measures(const measuring *m) { return m->housing || m->sensor; }
+
+/* Sample k of a chunk into the samples' file. */
+static void write_sample(recording *r, const double *buf, size_t k)
+{
+    if (!measures(&r->measure)) {
+        cli_csv_row(r->csv[SAMPLES], buf + k * CF_SAMPLE_FIELDS, CF_SAMPLE_FIELDS);
+        return;
+    }
+    double row[CF_MEASURED_FIELDS];
+    int n = measured_row(&r->measure, buf + k * CF_MEASURED_FIELDS, row);
+    cli_csv_row(r->csv[SAMPLES], row, n);
+}
+
 /* The recorder's sink: every sample a row, and with --balls (one sample a
  * call, the simulation standing at it) the balls' row; a write error in any
  * file stops the recording, and the commit reports it. */
@@ -93,7 +141,7 @@ static int write_rows(void *user, const double *buf, size_t n)
 {
     recording *r = user;
     for (size_t k = 0; k < n && r->csv[SAMPLES]; k++)
-        cli_csv_row(r->csv[SAMPLES], buf + k * CF_SAMPLE_FIELDS, CF_SAMPLE_FIELDS);
+        write_sample(r, buf, k);
     if (n == 1 && r->csv[BALLS] && r->ball_status == CF_OK)
         r->ball_status = cli_ball_row(r->csv[BALLS], r->sim, buf[0], r->balls, r->ball_row);
     if (r->ball_status != CF_OK)
@@ -145,16 +193,33 @@ static void print_axes(cli_out *out, const char *stem, const double value[3])
     }
 }
 
-static int print_summary(const cf_sim *sim, const cli_summary *sum, cli_out *out,
+/* STEM_hax_m_s2, STEM_hay_m_s2 with a housing, STEM_sensor_m_s2 with a
+ * sensor: the summary's axes after the ring's. */
+static void print_measured(cli_out *out, const measuring *m, const char *stem,
+                           const double value[CLI_SUMMARY_AXES])
+{
+    char key[32];
+    for (int i = 0; m->housing && i < 2; i++) {
+        snprintf(key, sizeof key, "%s_ha%c_m_s2", stem, "xy"[i]);
+        cli_out_num(out, key, value[CLI_RING_AXES + i]);
+    }
+    snprintf(key, sizeof key, "%s_sensor_m_s2", stem);
+    if (m->sensor)
+        cli_out_num(out, key, value[CLI_RING_AXES + 2]);
+}
+
+static int print_summary(const recording *r, const cli_summary *sum, cli_out *out,
                          cli_error *err)
 {
-    double stat[CLI_COUNT(stat_keys)], rms[3];
+    double stat[CLI_COUNT(stat_keys)], rms[CLI_SUMMARY_AXES];
     for (int i = 0; i < CLI_COUNT(stat_keys); i++)
-        if (cf_sim_stat(sim, stat_keys[i].which, &stat[i]) != CF_OK)
+        if (cf_sim_stat(r->sim, stat_keys[i].which, &stat[i]) != CF_OK)
             return cli_fail(err, "simulate", "the library lacks a statistic it declares");
     cli_summary_rms(sum, rms);
     print_axes(out, "rms", rms);
     print_axes(out, "peak", sum->peak);
+    print_measured(out, &r->measure, "rms", rms);
+    print_measured(out, &r->measure, "peak", sum->peak);
     for (int i = 0; i < CLI_COUNT(stat_keys); i++)
         cli_out_num(out, stat_keys[i].key, stat[i] * stat_keys[i].scale);
     cli_out_printf(out, "samples = %zu\n", sum->samples);
@@ -201,7 +266,7 @@ static int finish(recording *r, int status, const cli_summary *sum, cli_out *out
         return sim_failed(r->sim, status, err);
     if (status != CF_OK)
         return cli_check(err, status, "simulate");
-    return print_summary(r->sim, sum, out, err);
+    return print_summary(r, sum, out, err);
 }
 
 /* No two of --out, --events and --balls may both be stdout, nor one file. */
@@ -270,9 +335,12 @@ static void discard_files(recording *r)
  * command. */
 static int start(recording *r, cf_sim *sim, const cli_args *args, cli_error *err)
 {
+    char columns[sizeof csv_header + sizeof housing_columns + sizeof sensor_columns];
+    snprintf(columns, sizeof columns, "%s%s%s", csv_header,
+             r->measure.housing ? housing_columns : "", r->measure.sensor ? sensor_columns : "");
     int status = check_paths(args, err);
     if (status == CF_OK)
-        status = open_file(r, SAMPLES, args->text[SIM_OUT], args, csv_header, err);
+        status = open_file(r, SAMPLES, args->text[SIM_OUT], args, columns, err);
     if (status == CF_OK)
         status = open_file(r, EVENTS, args->text[SIM_EVENTS], args, cli_event_columns, err);
     if (status == CF_OK)
@@ -290,7 +358,8 @@ static int start(recording *r, cf_sim *sim, const cli_args *args, cli_error *err
 static int simulate(const cli_args *args, cf_sim *sim, cli_out *out, cli_error *err)
 {
     recording r = {.sim = sim, .duration = args->value[SIM_DURATION],
-                   .balls = (int)args->defs.bearing.ball_count};
+                   .balls = (int)args->defs.bearing.ball_count,
+                   .measure = measuring_of(&args->defs.sim)};
     int status = start(&r, sim, args, err);
     if (status != CF_OK) {
         free(r.ball_row);
@@ -299,8 +368,8 @@ static int simulate(const cli_args *args, cf_sim *sim, cli_out *out, cli_error *
     cli_progress_start(&r.progress, "simulate",
                        cli_progress_wanted(args->given[SIM_QUIET], args->given[SIM_PROGRESS]));
     cli_summary sum;
-    status = cli_record(sim, r.duration, args->value[SIM_FS], r.csv[BALLS] ? 1 : CLI_CHUNK,
-                        write_rows, &r, &sum);
+    cli_recording how = {r.csv[BALLS] ? 1 : CLI_CHUNK, measures(&r.measure)};
+    status = cli_record(sim, r.duration, args->value[SIM_FS], how, write_rows, &r, &sum);
     if (status == CF_ESTOPPED && r.ball_status != CF_OK)
         status = r.ball_status;
     free(r.ball_row);
@@ -337,6 +406,13 @@ const cli_command cli_cmd_simulate = {
             "bearing parameter and simulation option as params names them, then\n"
             "duration_s and fs_hz), the column names\n"
             "  t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,ax_m_s2,ay_m_s2,az_m_s2\n"
+            "(the inner ring's), with a housing (housing_mass > 0) then\n"
+            "  hx_m,hy_m,hax_m_s2,hay_m_s2\n"
+            "(the housing's displacement and acceleration), with any sensor stage\n"
+            "(sensor_frequency, antialias_order or sensor_noise above 0) then\n"
+            "  sensor_m_s2\n"
+            "(the accelerometer's output along y, on the housing or else on the\n"
+            "ring, through its mode and filter, with its noise),\n"
             "and one row per sample at t = k / fs, k = 0, 1, ...; the file appears\n"
             "only once complete (pandas: read_csv(FILE, comment='#')). Its numbers\n"
             "read back as the doubles computed; --precision D rounds them to D\n"
@@ -357,7 +433,9 @@ const cli_command cli_cmd_simulate = {
             "  t_s,angle_J_rad,speed_J_m_s,spin_J_rad_s,gap_J_m,load_J_n\n"
             "(orbital angle in [0, 2 pi), orbital speed, spin about the rolling axis,\n"
             "surface gap to ball J+1, negative when pressed, and contact force on\n"
-            "the inner ring). A progress line with the time left goes to\n"
+            "the inner ring).\n",
+    .help_more =
+            "A progress line with the time left goes to\n"
             "stderr when it is a terminal (--progress: always; --quiet: never); it\n"
             "changes no result. Prints rms_ax_m_s2, rms_ay_m_s2, rms_az_m_s2 (root mean\n"
             "square of the ring's acceleration over the samples, mean included),\n"
@@ -367,7 +445,9 @@ const cli_command cli_cmd_simulate = {
             "contact's time, -1 if none), collisions_per_s (collisions over the\n"
             "time), gap_spread_mm (the standard deviation of the N gaps, averaged\n"
             "over the time), steps, rejected_steps,\n"
-            "rhs_evals, duration_s (the time reached) and samples.\n"
+            "rhs_evals, duration_s (the time reached) and samples; after the\n"
+            "ring's peaks, with a housing rms_hax_m_s2, rms_hay_m_s2, then with a\n"
+            "sensor rms_sensor_m_s2, and the same with peak_ for their largest |a|.\n"
             "If the simulation fails (step size underflow, a non-finite state), the\n"
             "files keep the rows computed, stdout stays empty, one line on stderr\n"
             "gives the failure and the time reached, and the exit status is 1.\n"

@@ -21,6 +21,7 @@
 
 #define CHUNK_SECONDS 0.05  /* simulated s per call: some 25 ms of work at the most */
 #define ACCEL_FIELD 7 /* ax in a sample, followed by ay and az (simulation.h) */
+#define MEASURED_ACCEL_FIELD 12 /* hax in a measured sample, then hay, the sensor's */
 
 const cli_word cli_integrator_words[] = {
     {"rk4", CF_INTEGRATOR_RK4},
@@ -49,27 +50,35 @@ const cli_word cli_ball_model_words[] = {
 };
 const cli_alias cli_ball_model_sets = {CF_SIM_BALL_MODEL, NULL, NULL, NULL};
 
-static void summarise(cli_summary *sum, const double *buf, size_t n)
+static void add_to(cli_summary *sum, int axis, double a)
 {
+    sum->sum_sq[axis] += a * a;
+    sum->peak[axis] = fmax(sum->peak[axis], fabs(a));
+}
+
+static void summarise(cli_summary *sum, const double *buf, size_t n, int measured)
+{
+    size_t width = measured ? CF_MEASURED_FIELDS : CF_SAMPLE_FIELDS;
     for (size_t k = 0; k < n; k++) {
-        const double *a = buf + k * CF_SAMPLE_FIELDS + ACCEL_FIELD;
-        for (int i = 0; i < 3; i++) {
-            sum->sum_sq[i] += a[i] * a[i];
-            sum->peak[i] = fmax(sum->peak[i], fabs(a[i]));
-        }
+        const double *row = buf + k * width;
+        for (int i = 0; i < CLI_RING_AXES; i++)
+            add_to(sum, i, row[ACCEL_FIELD + i]);
+        for (int i = 0; measured && i < CLI_SUMMARY_AXES - CLI_RING_AXES; i++)
+            add_to(sum, CLI_RING_AXES + i, row[MEASURED_ACCEL_FIELD + i]);
     }
     sum->samples += n;
 }
 
-static int record_chunks(cf_sim *sim, double duration, double fs, double *buf, size_t chunk,
-                         cli_sink sink, void *user, cli_summary *sum)
+static int record_chunks(cf_sim *sim, double duration, double fs, double *buf,
+                         cli_recording how, cli_sink sink, void *user, cli_summary *sum)
 {
     double now = 0.0;
     for (;;) {
         size_t n = 0;
         double end = fmin(duration, now + CHUNK_SECONDS);
-        int status = cf_sim_record(sim, end, fs, buf, chunk, &n);
-        summarise(sum, buf, n);
+        int status = how.measured ? cf_sim_record_measured(sim, end, fs, buf, how.chunk, &n)
+                                  : cf_sim_record(sim, end, fs, buf, how.chunk, &n);
+        summarise(sum, buf, n, how.measured);
         /* The CLI installs no event callback, so CF_ESTOPPED from the
          * library cannot happen: here it says that the sink or a signal
          * stopped the recording. */
@@ -90,14 +99,14 @@ static int record_chunks(cf_sim *sim, double duration, double fs, double *buf, s
  * zero). Returns CF_OK; a failure of the simulation (cli_is_sim_failure),
  * CF_ESTOPPED when the sink or a signal stopped it, or CF_ENOMEM.
  */
-int cli_record(cf_sim *sim, double duration, double fs, size_t chunk, cli_sink sink,
+int cli_record(cf_sim *sim, double duration, double fs, cli_recording how, cli_sink sink,
                void *user, cli_summary *sum)
 {
     *sum = (cli_summary){{0.0}, {0.0}, 0};
-    double *buf = malloc(chunk * CF_SAMPLE_FIELDS * sizeof *buf);
+    double *buf = malloc(how.chunk * CF_MEASURED_FIELDS * sizeof *buf);
     if (!buf)
         return CF_ENOMEM;
-    int status = record_chunks(sim, duration, fs, buf, chunk, sink, user, sum);
+    int status = record_chunks(sim, duration, fs, buf, how, sink, user, sum);
     free(buf);
     return status;
 }
@@ -109,9 +118,9 @@ int cli_is_sim_failure(int status)
 }
 
 /* Root mean square over the samples, mean included. */
-void cli_summary_rms(const cli_summary *sum, double rms[3])
+void cli_summary_rms(const cli_summary *sum, double rms[CLI_SUMMARY_AXES])
 {
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < CLI_SUMMARY_AXES; i++)
         rms[i] = sqrt(sum->sum_sq[i] / (double)sum->samples);
 }
 

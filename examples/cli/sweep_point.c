@@ -174,10 +174,11 @@ static int dominant_hz(double *a, size_t n, double fs, double *hz)
 static int measure(const sweep_worker *w, const cf_sim *sim, const cli_summary *sum,
                    double *m)
 {
-    double speed;
+    double speed, rms[CLI_SUMMARY_AXES];
     int status = cf_sim_get(sim, CF_SIM_SHAFT_SPEED, &speed);
-    cli_summary_rms(sum, m + SWEEP_RMS);
-    memcpy(m + SWEEP_PEAK, sum->peak, sizeof sum->peak);
+    cli_summary_rms(sum, rms); /* the ring's: a sweep records no measurement */
+    memcpy(m + SWEEP_RMS, rms, CLI_RING_AXES * sizeof *rms);
+    memcpy(m + SWEEP_PEAK, sum->peak, CLI_RING_AXES * sizeof *sum->peak);
     if (status == CF_OK)
         status = cf_sim_stat(sim, CF_STAT_COLLISIONS, &m[SWEEP_COLLISIONS]);
     if (status == CF_OK)
@@ -204,8 +205,8 @@ static int run_point(sweep_worker *w, cf_sim *sim, sweep_row *row)
     cli_summary sum;
     w->series->n = 0;
     w->series->failed = 0;
-    row->status = cli_record(sim, w->duration, w->fs, CLI_CHUNK, keep_samples, w->series,
-                             &sum);
+    row->status = cli_record(sim, w->duration, w->fs, (cli_recording){CLI_CHUNK, 0},
+                             keep_samples, w->series, &sum);
     if (row->status == CF_ESTOPPED && !w->series->failed)
         return 0;
     if (row->status == CF_ESTOPPED)

@@ -312,6 +312,34 @@ class TestSimulation(unittest.TestCase):
         self.assertEqual(len(rows), 6001)  # more than one CLI chunk of 4096
         self.assertEqual(rows, cli_rows)
 
+    def test_record_measured_is_the_clis_samples_file(self):
+        """record_measured gives the ring's samples of record, bitwise, and
+        the housing's and the sensor's columns as simulate --out writes them
+        with a housing and a sensor (its numbers read back as the same
+        doubles); the summary's rms of the sensor is theirs to 1e-12 (the
+        same sums in the same order)."""
+        import tempfile
+        opts = {"housing_mass": 5.0, "sensor_frequency": 30000.0, "antialias_order": 4,
+                "sensor_noise": 0.5, "sensor_seed": 7}
+        sets = [a for k, v in opts.items() for a in ("--set", "%s=%r" % (k, v))]
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "ring.csv")
+            summary = cli("simulate", "--duration", "0.02", *sets, "--out", path)
+            with open(path) as f:
+                lines = [line.rstrip("\n") for line in f if not line.startswith("#")]
+        header, rows = lines[0].split(","), [[float(v) for v in ln.split(",")] for ln in lines[1:]]
+        with cagefree.Bearing() as b:
+            with cagefree.Simulation(b, **opts) as s:
+                ring = [tuple(r) for r in s.record(0.02, 20000)]
+            with cagefree.Simulation(b, **opts) as s:
+                got = s.record_measured(0.02, 20000)
+        self.assertEqual([tuple(r[:10]) for r in got], ring)
+        for field in ("hx", "hy", "hax", "hay", "sensor"):
+            column = header.index(field + ("_m" if field in ("hx", "hy") else "_m_s2"))
+            self.assertEqual(list(got[field]), [r[column] for r in rows], field)
+        rms = math.sqrt(sum(v * v for v in got.sensor) / len(got))
+        self.assertLess(abs(rms / num(summary["rms_sensor_m_s2"]) - 1), 1e-12)
+
     def test_record_balls_is_the_clis_balls_file(self):
         """record_balls gives the ring's samples of record, bitwise, and
         every ball's state at each sample as simulate --balls writes it

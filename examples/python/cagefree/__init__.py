@@ -38,7 +38,9 @@ name (SAMPLE_FIELDS, in SAMPLE_UNITS); with numpy installed they are one
 Samples.to_dataframe() gives a DataFrame. Simulation.record_balls(t_end,
 fs) gives the balls' states (BALL_FIELDS, in BALL_UNITS) at the same
 samples beside them, one row per sample and one column per ball, as
-BallSamples. advance, record and record_balls take
+BallSamples. Simulation.record_measured(t_end, fs) gives MeasuredSamples:
+the ring's fields and the housing's and the sensor's beside them
+(MEASURED_FIELDS, in MEASURED_UNITS). advance, record and record_balls take
 progress=fn, called as fn(t, t_end) between the short calls a run is
 made of (which change no sample: the library's results do not depend on
 how a run is split); Ctrl-C stops either within a fraction of a second.
@@ -69,7 +71,8 @@ from ._keys import (BALL_MODELS, BALL_QUANTITIES, BALL_STARTS, CONTACT_MODELS, E
                     FREQUENCIES, HERTZ_METHODS, IMPACT_STATES, INTEGRATORS, REGIONS, STATS,
                     TRACTIONS, WINDOWS)
 from ._library import LIBRARY, MAJOR, VERSION
-from ._samples import BALL_FIELDS, BALL_UNITS, SAMPLE_FIELDS, SAMPLE_UNITS, BallSamples, Samples
+from ._samples import (BALL_FIELDS, BALL_UNITS, MEASURED_FIELDS, MEASURED_UNITS,
+                       SAMPLE_FIELDS, SAMPLE_UNITS, BallSamples, MeasuredSamples, Samples)
 from ._signal import FFT, frequencies, lyapunov, poincare, statistics, zero_one
 from ._simulation import Simulation, option_names, option_range
 from ._sweep import MEASURES as SWEEP_MEASURES
@@ -84,6 +87,7 @@ __all__ = [
     "BallSamples", "Bearing", "CONTACT_MODELS",
     "CagefreeError", "EVENT_TYPES", "FFT", "FREQUENCIES", "HERTZ_METHODS", "IMPACT_STATES",
     "INTEGRATORS", "InfeasibleError", "LIBRARY", "MAJOR", "NoSolutionError",
+    "MEASURED_FIELDS", "MEASURED_UNITS", "MeasuredSamples",
     "OutOfRangeError", "REGIONS", "RPM", "SAMPLE_FIELDS", "SAMPLE_UNITS", "STATS", "Samples",
     "SWEEP_MEASURES", "Simulation", "SimulationError", "TRACTIONS", "VERSION", "WINDOWS", "collision_constant", "ellint_e",
     "ellint_k", "frequencies", "grid_value", "hertz_contact", "lyapunov", "option_names",

@@ -160,6 +160,7 @@ _PROTOTYPES = {
     "cf_sim_set_event_callback": (_I, [_V, EVENT_FN, _V]),
     "cf_sim_advance": (_I, [_V, _D]),
     "cf_sim_record": (_I, [_V, _D, _D, _P(_D), _S, _P(_S)]),
+    "cf_sim_record_measured": (_I, [_V, _D, _D, _P(_D), _S, _P(_S)]),
     "cf_sim_ball": (_I, [_V, _I, _I, _P(_D)]),
     "cf_sim_ring": (_I, [_V, _P(_D)]),
     "cf_sim_stat": (_I, [_V, _I, _P(_D)]),

@@ -17,6 +17,10 @@ if TYPE_CHECKING:
 SAMPLE_FIELDS = ("t", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az")
 SAMPLE_UNITS = {"t": "s", "x": "m", "y": "m", "z": "m", "vx": "m/s", "vy": "m/s",
                 "vz": "m/s", "ax": "m/s^2", "ay": "m/s^2", "az": "m/s^2"}
+# A measured sample (CF_MEASURED_FIELDS): the ring's, then the housing's and the sensor's.
+MEASURED_FIELDS = SAMPLE_FIELDS + ("hx", "hy", "hax", "hay", "sensor")
+MEASURED_UNITS = dict(SAMPLE_UNITS, hx="m", hy="m", hax="m/s^2", hay="m/s^2",
+                      sensor="m/s^2")
 
 
 class Samples:
@@ -46,7 +50,8 @@ class Samples:
     UNITS = SAMPLE_UNITS
 
     def __init__(self, rows: Any) -> None:
-        """Wrap rows: an (n, 10) float64 numpy array or a list of 10-tuples."""
+        """Wrap rows: an (n, len(FIELDS)) float64 numpy array or a list of tuples
+        as long."""
         self._rows = rows
 
     def __len__(self) -> int:
@@ -63,34 +68,35 @@ class Samples:
         if isinstance(key, str):
             return self.column(key)
         if isinstance(key, slice):
-            return Samples(self._rows[key])
+            return type(self)(self._rows[key])
         return self._rows[key]
 
     def __getattr__(self, name: str) -> Column:
         """A column as an attribute: s.ay is s['ay']."""
-        if name in SAMPLE_FIELDS:
+        if name in self.FIELDS:
             return self.column(name)
         raise AttributeError("%r object has no attribute %r (the fields are %s)"
-                             % (type(self).__name__, name, ", ".join(SAMPLE_FIELDS)))
+                             % (type(self).__name__, name, ", ".join(self.FIELDS)))
 
     def column(self, name: str) -> Column:
-        """The values of one field, in SAMPLE_UNITS[name]."""
-        if name not in SAMPLE_FIELDS:
-            raise KeyError("%r: the fields are %s" % (name, ", ".join(SAMPLE_FIELDS)))
-        k = SAMPLE_FIELDS.index(name)
+        """The values of one field, in UNITS[name]."""
+        if name not in self.FIELDS:
+            raise KeyError("%r: the fields are %s" % (name, ", ".join(self.FIELDS)))
+        k = self.FIELDS.index(name)
         if np is not None and isinstance(self._rows, np.ndarray):
             return self._rows[:, k]
         return [row[k] for row in self._rows]
 
     def _array(self, what: str) -> numpy.ndarray:
-        """The rows as an (n, 10) float64 array, for `what`, which needs numpy."""
+        """The rows as an (n, len(FIELDS)) float64 array, for `what`, which needs numpy."""
         if np is None:
             raise ImportError("Samples.%s needs numpy (Debian: apt-get install python3-numpy)"
                               % what)
-        return np.ascontiguousarray(np.asarray(self._rows, dtype=np.float64).reshape(-1, 10))
+        rows = np.asarray(self._rows, dtype=np.float64).reshape(-1, len(self.FIELDS))
+        return np.ascontiguousarray(rows)
 
     def __array__(self, dtype: Any = None, copy: Any = None) -> numpy.ndarray:
-        """The (n, 10) float64 array of the rows (numpy.asarray(samples))."""
+        """The (n, len(FIELDS)) float64 array of the rows (numpy.asarray(samples))."""
         rows = self._array("__array__")
         return rows if dtype is None else rows.astype(dtype)
 
@@ -98,7 +104,7 @@ class Samples:
         """The rows as a numpy structured array with the named fields, a view
         of the same memory (no copy): r['ay'], r[k]['t']."""
         rows = self._array("to_records")
-        dtype = np.dtype([(name, np.float64) for name in SAMPLE_FIELDS])
+        dtype = np.dtype([(name, np.float64) for name in self.FIELDS])
         return rows.view(dtype).reshape(len(rows))
 
     def to_dataframe(self) -> pandas.DataFrame:
@@ -110,14 +116,29 @@ class Samples:
         except ImportError as err:
             raise ImportError("Samples.to_dataframe needs pandas (Debian: apt-get install "
                               "python3-pandas)") from err
-        return pandas.DataFrame(rows, columns=list(SAMPLE_FIELDS))
+        return pandas.DataFrame(rows, columns=list(self.FIELDS))
 
     def __repr__(self) -> str:
         """How many samples, over which times, with which fields."""
         span = " at t = %s .. %s s" % (number_text(self._rows[0][0]),
                                        number_text(self._rows[-1][0])) if len(self) else ""
-        return "<Samples: %d%s; fields %s>" % (len(self), span, ", ".join(
-            "%s (%s)" % kv for kv in SAMPLE_UNITS.items()))
+        return "<%s: %d%s; fields %s>" % (type(self).__name__, len(self), span, ", ".join(
+            "%s (%s)" % kv for kv in self.UNITS.items()))
+
+
+class MeasuredSamples(Samples):
+    """Samples of the ring with what a measurement sees beside them
+    (Simulation.record_measured), the fields of Samples and then:
+
+    ======  ======  ==============================================
+    hx      m       the housing's displacement, and hy (0: rigid)
+    hax     m/s^2   its acceleration, and hay
+    sensor  m/s^2   the sensor's output along y, noise included
+    ======  ======  ==============================================
+    """
+
+    FIELDS = MEASURED_FIELDS
+    UNITS = MEASURED_UNITS
 
 
 # The quantities of each ball at every sample (Simulation.record_balls), the

@@ -16,7 +16,8 @@ from ._errors import EBUFSIZE, EDOM, EINVAL, ENOROOT, ESTOPPED, ArgumentTypeErro
     error, out, refusal
 from ._handle import Handle
 from ._keys import BALL_QUANTITIES, CONTACT_MODELS, EVENT_TYPES, OPTIONS, REGIONS, STATS, Value
-from ._samples import BALL_FIELDS, BALL_KEYS, SAMPLE_FIELDS, BallSamples, Samples
+from ._samples import (BALL_FIELDS, BALL_KEYS, MEASURED_FIELDS, SAMPLE_FIELDS, BallSamples,
+                       MeasuredSamples, Samples)
 
 Progress = Callable[[float, float], Any]
 
@@ -90,11 +91,12 @@ def _memory_bytes() -> int:
         return 1 << 40
 
 
-def _row_pointer(buf: Any, row: int) -> Any:
-    """A double * to row `row` of a sample buffer (numpy or ctypes)."""
+def _row_pointer(buf: Any, row: int, width: int) -> Any:
+    """A double * to row `row` of a sample buffer (numpy or ctypes) of `width`
+    doubles a row."""
     if np is not None:
         return buf[row:].ctypes.data_as(ctypes.POINTER(ctypes.c_double))
-    return ctypes.cast(ctypes.byref(buf, row * _WIDTH * ctypes.sizeof(ctypes.c_double)),
+    return ctypes.cast(ctypes.byref(buf, row * width * ctypes.sizeof(ctypes.c_double)),
                        ctypes.POINTER(ctypes.c_double))
 
 
@@ -306,6 +308,20 @@ class Simulation(Handle):
         _callable(progress, "progress", where)
         return self._record(where, float(t_end), float(fs), n, progress, None)
 
+    def record_measured(self, t_end: float, fs: float,
+                        progress: Progress | None = None) -> MeasuredSamples:
+        """record(t_end, fs, progress) with what a measurement sees beside
+        the ring (cf_sim_record_measured): a MeasuredSamples, the ring's
+        fields of record (bitwise the same) and the housing's hx, hy, hax,
+        hay (0 for a rigid one, housing_mass = 0) and the sensor's output
+        (MEASURED_UNITS), the accelerometer along y on the housing (else on
+        the ring) through its mode (sensor_frequency), its anti-aliasing
+        filter (antialias_order) and with its noise (sensor_noise)."""
+        where = "Simulation.record_measured"
+        n = self._samples_to(t_end, fs, where, len(MEASURED_FIELDS))
+        _callable(progress, "progress", where)
+        return self._record(where, float(t_end), float(fs), n, progress, None, measured=True)
+
     def record_balls(self, t_end: float, fs: float,
                      progress: Progress | None = None) -> BallSamples:
         """record(t_end, fs, progress) with every ball's state at every
@@ -337,16 +353,19 @@ class Simulation(Handle):
                 balls[field].append(values)
 
     def _record(self, where: str, t_end: float, fs: float, n: int, progress: Progress | None,
-                balls: dict[str, Any] | None) -> Any:
+                balls: dict[str, Any] | None, measured: bool = False) -> Any:
         """Record up to n samples to t_end at fs; with balls (record_balls),
-        one a call, each ball's state kept after it."""
-        buf = np.empty((n, _WIDTH)) if np is not None else (ctypes.c_double * (n * _WIDTH))()
+        one a call, each ball's state kept after it; measured: with the
+        measurement's fields (record_measured)."""
+        width = len(MEASURED_FIELDS) if measured else _WIDTH
+        call = L.lib.cf_sim_record_measured if measured else L.lib.cf_sim_record
+        buf = np.empty((n, width)) if np is not None else (ctypes.c_double * (n * width))()
         done, written, rc, shown = 0, ctypes.c_size_t(), EBUFSIZE, 0
         with _Interruptible() as guard:
             while rc == EBUFSIZE and done < n and not guard.stopped:
                 chunk = 1 if balls is not None else min(_CHUNK_SAMPLES, n - done)
-                rc = L.lib.cf_sim_record(self._p, t_end, fs, _row_pointer(buf, done), chunk,
-                                         ctypes.byref(written))
+                rc = call(self._p, t_end, fs, _row_pointer(buf, done, width), chunk,
+                          ctypes.byref(written))
                 if balls is not None and written.value == 1:
                     self._keep_balls(balls, done)
                 done += written.value
@@ -354,7 +373,7 @@ class Simulation(Handle):
                         (done - shown >= _CHUNK_SAMPLES or rc == 0):
                     shown = done
                     progress(self.stat("time"), t_end)
-        samples = _samples(buf, done)
+        samples = _samples(buf, done, MeasuredSamples if measured else Samples)
         if balls is not None:
             samples = BallSamples(samples, {f: v[:done] for f, v in balls.items()})
         if guard.stopped and rc in (0, EBUFSIZE):
@@ -454,11 +473,12 @@ class Simulation(Handle):
         return d
 
 
-def _samples(buf: Any, done: int) -> Samples:
-    """The first `done` rows of a sample buffer as Samples."""
+def _samples(buf: Any, done: int, kind: type[Samples]) -> Samples:
+    """The first `done` rows of a sample buffer as Samples of this kind."""
     if np is not None:
-        return Samples(buf[:done])
-    return Samples([tuple(buf[k * _WIDTH:(k + 1) * _WIDTH]) for k in range(done)])
+        return kind(buf[:done])
+    width = len(kind.FIELDS)
+    return kind([tuple(buf[k * width:(k + 1) * width]) for k in range(done)])
 
 
 def option_names() -> list[str]:
