@@ -32,6 +32,17 @@ def cli(*args):
     return {k: v for k, v in pairs}
 
 
+def cli_table(flag, *args):
+    """Run `simulate *args FLAG FILE`: (its summary, FILE's column names, its rows)."""
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "table.csv")
+        summary = cli("simulate", *args, flag, path)
+        with open(path) as f:
+            lines = [line.rstrip("\n") for line in f if not line.startswith("#")]
+    return summary, lines[0].split(","), [[float(v) for v in ln.split(",")] for ln in lines[1:]]
+
+
 def num(text):
     return float(text.split()[0])
 
@@ -318,16 +329,10 @@ class TestSimulation(unittest.TestCase):
         with a housing and a sensor (its numbers read back as the same
         doubles); the summary's rms of the sensor is theirs to 1e-12 (the
         same sums in the same order)."""
-        import tempfile
         opts = {"housing_mass": 5.0, "sensor_frequency": 30000.0, "antialias_order": 4,
                 "sensor_noise": 0.5, "sensor_seed": 7}
         sets = [a for k, v in opts.items() for a in ("--set", "%s=%r" % (k, v))]
-        with tempfile.TemporaryDirectory() as tmp:
-            path = os.path.join(tmp, "ring.csv")
-            summary = cli("simulate", "--duration", "0.02", *sets, "--out", path)
-            with open(path) as f:
-                lines = [line.rstrip("\n") for line in f if not line.startswith("#")]
-        header, rows = lines[0].split(","), [[float(v) for v in ln.split(",")] for ln in lines[1:]]
+        summary, header, rows = cli_table("--out", "--duration", "0.02", *sets)
         with cagefree.Bearing() as b:
             with cagefree.Simulation(b, **opts) as s:
                 ring = [tuple(r) for r in s.record(0.02, 20000)]
@@ -345,14 +350,8 @@ class TestSimulation(unittest.TestCase):
         every ball's state at each sample as simulate --balls writes it
         (its numbers read back as the same doubles), and the dispersion
         measures are the summary's."""
-        import tempfile
         sets = ("--set", "ball_count=14", "--set", "damage_width=0.00059")
-        with tempfile.TemporaryDirectory() as tmp:
-            path = os.path.join(tmp, "balls.csv")
-            summary = cli("simulate", "--duration", "0.02", *sets, "--balls", path)
-            with open(path) as f:
-                lines = [line.rstrip("\n") for line in f if not line.startswith("#")]
-        header, rows = lines[0].split(","), [[float(v) for v in ln.split(",")] for ln in lines[1:]]
+        summary, header, rows = cli_table("--balls", "--duration", "0.02", *sets)
         with cagefree.Bearing(ball_count=14, damage_width=0.59e-3) as b:
             with cagefree.Simulation(b) as s:
                 ring = [tuple(r) for r in s.record(0.02, 20000)]
