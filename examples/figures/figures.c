@@ -114,13 +114,16 @@ double *fig_column(const fig_table *t, int col)
 
 /* -------------------------------------------------------- simulations */
 
-static int new_sim(const fig_case *c, const fig_run *r, cf_sim **out)
+/* The ring's samples under the library's default options. */
+static const fig_options library_defaults = {NULL, 0};
+
+static int new_sim(const fig_case *c, const fig_run *r, const fig_options *o, cf_sim **out)
 {
     cf_bearing *b = NULL;
     cf_sim *s = NULL;
     int rc = case_bearing(c, &b);
     if (rc == CF_OK)
-        rc = cf_sim_create(b, &s);
+        rc = o->def ? cf_sim_create_from(b, o->def, &s) : cf_sim_create(b, &s);
     cf_bearing_free(b);
     if (rc == CF_OK)
         rc = cf_sim_set(s, CF_SIM_SHAFT_SPEED, c->rpm * FIG_RPM);
@@ -138,16 +141,21 @@ static int new_sim(const fig_case *c, const fig_run *r, cf_sim **out)
 
 /* Append n recorded samples, each followed by the probe's columns (read
  * now, which is the time of the only sample when a probe is set). */
-static int keep(const cf_sim *s, const fig_run *r, const double *buf, size_t n, fig_table *out)
+static int sample_width(const fig_options *o)
+{
+    return o->measured ? CF_MEASURED_FIELDS : CF_SAMPLE_FIELDS;
+}
+
+static int keep(const cf_sim *s, const fig_run *r, const fig_options *o, const double *buf,
+                size_t n, fig_table *out)
 {
     double row[64];
-    int extra = r->probe ? r->probe->cols : 0;
-    if (CF_SAMPLE_FIELDS + extra > (int)(sizeof row / sizeof *row) ||
-        out->cols != CF_SAMPLE_FIELDS + extra)
+    int extra = r->probe ? r->probe->cols : 0, width = sample_width(o);
+    if (width + extra > (int)(sizeof row / sizeof *row) || out->cols != width + extra)
         return CF_EINVAL;
     for (size_t k = 0; k < n; k++) {
-        memcpy(row, buf + k * CF_SAMPLE_FIELDS, sizeof(double) * CF_SAMPLE_FIELDS);
-        int rc = extra ? r->probe->fn(s, row + CF_SAMPLE_FIELDS, r->probe->user) : CF_OK;
+        memcpy(row, buf + k * (size_t)width, sizeof(double) * (size_t)width);
+        int rc = extra ? r->probe->fn(s, row + width, r->probe->user) : CF_OK;
         if (rc == CF_OK)
             rc = fig_table_add(out, row);
         if (rc != CF_OK)
@@ -159,14 +167,15 @@ static int keep(const cf_sim *s, const fig_run *r, const double *buf, size_t n, 
 /* Record to t_end in chunks (of one sample when probing, so that the
  * simulation stands at the sample's time); CF_EBUFSIZE says a chunk is
  * full. */
-static int record(cf_sim *s, const fig_run *r, fig_table *out)
+static int record(cf_sim *s, const fig_run *r, const fig_options *o, fig_table *out)
 {
     size_t chunk = r->probe ? 1 : CHUNK, n = 0;
-    double *buf = malloc(chunk * CF_SAMPLE_FIELDS * sizeof *buf);
+    double *buf = malloc(chunk * (size_t)sample_width(o) * sizeof *buf);
     int rc = buf ? CF_EBUFSIZE : CF_ENOMEM;
     while (rc == CF_EBUFSIZE) {
-        rc = cf_sim_record(s, r->t_end, r->fs, buf, chunk, &n);
-        int kept = keep(s, r, buf, n, out);
+        rc = o->measured ? cf_sim_record_measured(s, r->t_end, r->fs, buf, chunk, &n)
+                         : cf_sim_record(s, r->t_end, r->fs, buf, chunk, &n);
+        int kept = keep(s, r, o, buf, n, out);
         if (kept != CF_OK)
             rc = kept;
     }
@@ -180,18 +189,24 @@ static int summarise(const cf_sim *s, fig_summary *sum)
     return rc == CF_OK ? cf_sim_stat(s, CF_STAT_MIN_GAP, &sum->min_gap) : rc;
 }
 
-int fig_simulate(const fig_case *c, const fig_run *r, fig_table *out)
+int fig_simulate_with(const fig_case *c, const fig_run *r, const fig_options *o,
+                      fig_table *out)
 {
     cf_sim *s = NULL;
-    int rc = new_sim(c, r, &s);
+    int rc = new_sim(c, r, o, &s);
     if (rc == CF_OK)
         rc = cf_sim_advance(s, r->t_skip);
     if (rc == CF_OK)
-        rc = record(s, r, out);
+        rc = record(s, r, o, out);
     if (rc == CF_OK && r->summary)
         rc = summarise(s, r->summary);
     cf_sim_free(s);
     return rc;
+}
+
+int fig_simulate(const fig_case *c, const fig_run *r, fig_table *out)
+{
+    return fig_simulate_with(c, r, &library_defaults, out);
 }
 
 /* Stops the run each time ball 0 enters the damaged recess (psi_1). */
@@ -277,7 +292,7 @@ int fig_ball_section(const fig_case *c, double t_skip, size_t points, fig_table 
     cf_sim *s = NULL;
     int rc = entry_plane_of(c, &plane);
     if (rc == CF_OK)
-        rc = new_sim(c, &r, &s);
+        rc = new_sim(c, &r, &library_defaults, &s);
     size_t first = out->rows;
     /* the run stops at every entry; entries before t_skip are not kept */
     while (rc == CF_OK || rc == CF_ESTOPPED) {

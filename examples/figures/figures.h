@@ -23,6 +23,8 @@
 
 /* Columns of a recorded sample (CF_SAMPLE_FIELDS of them, simulation.h). */
 enum { FIG_T = 0, FIG_X, FIG_Y, FIG_Z, FIG_VX, FIG_VY, FIG_VZ, FIG_AX, FIG_AY, FIG_AZ };
+/* And of a measured one (CF_MEASURED_FIELDS): the housing's, the sensor's. */
+enum { FIG_HX = CF_SAMPLE_FIELDS, FIG_HY, FIG_HAX, FIG_HAY, FIG_SENSOR };
 
 /* One operating case: the bearing, the shaft speed and the radial load. */
 typedef struct fig_case {
@@ -93,6 +95,17 @@ typedef struct fig_run {
  * CF_SAMPLE_FIELDS plus the probe's.
  */
 int fig_simulate(const fig_case *c, const fig_run *r, fig_table *out);
+
+/* A run's options beyond the case. */
+typedef struct fig_options {
+    const cf_sim_def *def; /* the options, the case's speed and load set over them */
+    int measured;          /* 1: measured samples (cf_sim_record_measured) */
+} fig_options;
+
+/* fig_simulate with these options; out's cols CF_MEASURED_FIELDS plus the
+ * probe's when measured. */
+int fig_simulate_with(const fig_case *c, const fig_run *r, const fig_options *o,
+                      fig_table *out);
 
 /* Columns a section row adds to the sample layout. */
 enum {
