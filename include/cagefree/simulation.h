@@ -495,7 +495,8 @@ CF_API int cf_sim_ball(const cf_sim *s, int ball, cf_ball_quantity q, double *va
 
 /**
  * The inner ring's state: @p out receives 9 doubles, x, y, z (m), vx, vy, vz
- * (m/s), ax, ay, az (m/s^2), at the current time.
+ * (m/s), ax, ay, az (m/s^2), at the current time, in absolute coordinates
+ * (with a housing too, CF_SIM_HOUSING_MASS > 0).
  */
 CF_API int cf_sim_ring(const cf_sim *s, double out[9]);
 
@@ -511,7 +512,9 @@ CF_API int cf_sim_stat(const cf_sim *s, cf_stat which, double *value);
 
 /**
  * The quasi-static equilibrium of the ring for the current options and ball
- * positions (balls fixed, no damping or inertia), m. @p xyz receives 3 values.
+ * positions (balls fixed, no damping or inertia), m. @p xyz receives 3 values:
+ * with a housing (CF_SIM_HOUSING_MASS > 0), relative to the outer ring, whose
+ * own static deflection is (0, -F_r / k_h).
  * @return CF_ENOROOT if Newton's method does not converge.
  */
 CF_API int cf_sim_equilibrium(const cf_sim *s, double xyz[3]);
@@ -538,7 +541,7 @@ typedef struct cf_static {
 /**
  * The static equilibrium of the inner ring for the current options and ball
  * positions (balls held at their angles, no inertia or damping): its pose
- * under the loads, the moments with free tilts (CF_SIM_RING_TILTS), the
+ * under the loads (relative to the outer ring, which a housing displaces), the moments with free tilts (CF_SIM_RING_TILTS), the
  * contact model of CF_SIM_CONTACT_MODEL, and the bearing's stiffness matrix
  * there. Before the first advance the balls stand as laid out (or placed);
  * after it, where they are now.

@@ -16,6 +16,10 @@
 
 #include "common/common.h"
 #include "model/sensor.h"
+#include "model/state.h"
+
+_Static_assert(2 + CFI_ANTIALIAS_MAX_ORDER <= CFI_SENSOR_MAX_STATES,
+               "the state must hold the sensor's mode and the filter's every pole");
 
 /* The automatic cutoff as a fraction of the sample rate: 0.4 fs leaves a
  * fifth of the band below Nyquist for the filter's roll-off, as data
