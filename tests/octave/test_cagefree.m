@@ -265,12 +265,25 @@ function ball_states(what, s, r)
   check([what, ': regions of the angles at the end'], isequal(q.region, b.region(end, :)));
   check([what, ': angles wrapped'], all(b.angle_rad(:) >= 0 & b.angle_rad(:) < 2 * pi));
   check([what, ': loaded balls push'], all(b.force_n(:) >= 0) && any(b.force_n(end, :) > 0));
-  % On the groove a ball rolls on its own radius: spin = speed / R (1e-12:
-  % the region is the last step's record, the radius read at the angle).
-  on = b.region == 0;
+  % On the groove a ball rolls on its own radius: spin = speed / R. The
+  % orbital model derives its spin so (1e-12: the region is the last step's
+  % record, the radius read at the angle); under the spin model, where the
+  % spin is a state, a loaded ball that touches no other sticks at both race
+  % contacts, up to the slip a sticking contact keeps, 1e-6 (1 + its surface
+  % speeds) m/s, some 8e-6 m/s of 1.7 m/s: 1e-5 (a ball pressed by a
+  % neighbour takes the pair's friction and may slip on the races).
+  if d.ball_model == 0
+    on = b.region == 0;
+    tol = 1e-12;
+  else
+    apart = b.gap_m > 0 & b.gap_m(:, [n, 1:n-1]) > 0;
+    on = b.region == 0 & b.force_n > 10 & apart;
+    tol = 1e-5;
+  end
   roll = b.speed_m_s(on) / (d.ball_diameter / 2);
   check([what, ': spin on the groove is speed / R'], any(on(:)) &&
-        max(abs(b.spin_rad_s(on) ./ roll - 1)) < 1e-12);
+        max(abs(b.spin_rad_s(on) ./ roll - 1)) < tol,
+        sprintf('%g', max(abs(b.spin_rad_s(on) ./ roll - 1))));
   % Over the run a ball goes round at about the cage frequency: within 10 %
   % (it slows in the recess and slips while unloaded, docs/paper-comparison.md).
   f = cagefree_mex('frequencies', bearing_and_speed(s));
