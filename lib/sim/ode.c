@@ -1,9 +1,9 @@
 /*
  * ode.c - the integration layer under the bearing stepper: explicit
- * Runge-Kutta steps with an end-of-step evaluation reused as the next first
- * stage, DOPRI5's error control, continuous extensions, and the location of
- * event roots inside a step. ode.h states the contract; this file knows
- * nothing about bearings.
+ * Runge-Kutta steps and the linearly implicit ROS34PW2, each with an
+ * end-of-step evaluation reused as the next first stage, error control,
+ * continuous extensions, and the location of event roots inside a step.
+ * ode.h states the contract; this file knows nothing about bearings.
  */
 #include <float.h>
 #include <math.h>
@@ -14,7 +14,7 @@
 #include "sim/ode.h"
 
 #define KEND 6         /* k[KEND] = f(t1, y1), the next step's first stage */
-#define SAFETY 0.9     /* the controller of ode.h: h * 0.9 err^(-1/5) */
+#define SAFETY 0.9     /* the controller of ode.h: h * 0.9 err^(-1/q) */
 #define STRETCH 1.01   /* as Hairer's codes: no sliver of a step before t_end */
 
 /*
@@ -22,11 +22,15 @@
  * y1 = y0 + h sum b_j k_j, then the end stage k[KEND] = f(t1, y1). The error
  * and dense weights index k[0..6]; unused stages have weight 0 and are never
  * read. An all-zero e means no error estimate (fixed step); an all-zero d
- * leaves the dense output the cubic Hermite interpolant.
+ * leaves the dense output the cubic Hermite interpolant. An implicit
+ * method has its stages in cfi_ode_ros instead; err_root is 1/q of the
+ * controller (ode.h).
  */
 typedef struct cfi_ode_tableau {
     int s;
     int adaptive;
+    int implicit;
+    double err_root;
     double c[6];
     double a[6][6];
     double b[6];
@@ -48,6 +52,7 @@ static const tableau rk4 = {
 static const tableau dopri5 = {
     .s = 6,
     .adaptive = 1,
+    .err_root = 1.0 / 5,
     .c = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0},
     .a = {{0.0},
           {1.0 / 5},
@@ -62,6 +67,61 @@ static const tableau dopri5 = {
           -10690763975.0 / 1880347072, 701980252875.0 / 199316789632,
           -1453857185.0 / 822651844, 69997945.0 / 29380423},
 };
+
+/* ROS34PW2's steps are cfi_ode_ros's; the tableau holds what the shared
+ * control needs: the error estimate's order 3 and the Hermite dense output. */
+static const tableau ros34pw2 = {.s = 4, .adaptive = 1, .implicit = 1, .err_root = 1.0 / 3};
+
+/* ROS34PW2 as Rang & Angermann (BIT 45, 2005) print it: alpha_ij, the
+ * off-diagonal gamma_ij, gamma, b and the embedded b_hat. The rows of
+ * alpha + gamma of stage 4 are b (stiffly accurate). */
+#define ROS_GAMMA 4.3586652150845900e-01
+static const double ros_alpha[4][4] = {{0.0},
+                                       {8.7173304301691801e-01},
+                                       {8.4457060015369423e-01, -1.1299064236484185e-01},
+                                       {0.0, 0.0, 1.0}};
+static const double ros_gamma[4][4] = {
+    {ROS_GAMMA},
+    {-8.7173304301691801e-01, ROS_GAMMA},
+    {-9.0338057013044082e-01, 5.4180672388095326e-02, ROS_GAMMA},
+    {2.4212380706095346e-01, -1.2232505839045147e+00, 5.4526025533510214e-01, ROS_GAMMA}};
+static const double ros_b[4] = {2.4212380706095346e-01, -1.2232505839045147e+00,
+                                1.5452602553351020e+00, 4.3586652150845900e-01};
+static const double ros_b_hat[4] = {3.7810903145819369e-01, -9.6042292212423178e-02,
+                                    5.0000000000000000e-01, 2.1793326075422950e-01};
+
+/* Gamma^-1 of the lower triangular Gamma, by forward substitution. */
+static void invert_gamma(double inv[4][4])
+{
+    for (int col = 0; col < 4; col++)
+        for (int i = 0; i < 4; i++) {
+            double s = i == col ? 1.0 : 0.0;
+            for (int j = col; j < i; j++)
+                s -= ros_gamma[i][j] * inv[j][col];
+            inv[i][col] = i < col ? 0.0 : s / ros_gamma[i][i];
+        }
+}
+
+/* The printed coefficients in the form of cfi_ode_ros (Hairer & Wanner II,
+ * IV.7): a = alpha Gamma^-1, c = diag(1/gamma) - Gamma^-1, m = b Gamma^-1,
+ * e = (b - b_hat) Gamma^-1, each over k[] with u_j in k[1 + j]. */
+static cfi_ode_ros ros_of_printed(void)
+{
+    double inv[4][4];
+    cfi_ode_ros r = {.gamma = ROS_GAMMA};
+    invert_gamma(inv);
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            r.alpha[i] += ros_alpha[i][j];
+            r.gsum[i] += ros_gamma[i][j];
+            r.m[1 + j] += ros_b[i] * inv[i][j];
+            r.e[1 + j] += (ros_b[i] - ros_b_hat[i]) * inv[i][j];
+            r.c[i][1 + j] = j < i ? -inv[i][j] : 0.0;
+            for (int l = 0; l < 4; l++)
+                r.a[i][1 + j] += ros_alpha[i][l] * inv[l][j];
+        }
+    return r;
+}
 
 /* ---- options ------------------------------------------------------------ */
 
@@ -82,6 +142,8 @@ static int check_opts(const cfi_ode_opts *p, size_t n, int method)
     if (!cfi_all_finite(v, sizeof v / sizeof v[0]))
         return CF_EINVAL;
     if ((p->n_events > 0) != (p->events != NULL))
+        return CF_EINVAL;
+    if (method == CFI_ODE_ROS34PW2 && !p->jacobian)
         return CF_EINVAL;
     if (p->atol_vec && !cfi_all_finite(p->atol_vec, n))
         return CF_EINVAL;
@@ -156,11 +218,41 @@ static int allocate(cfi_ode *o)
     return CF_OK;
 }
 
+/* ROS34PW2's J in the caller's shape, or dense on every component. */
+static int allocate_jacobian(cfi_ode *o, const cfi_arrow_shape *shape)
+{
+    if (shape)
+        return cfi_arrow_init(&o->arrow, o->n, shape);
+    size_t *all = malloc(o->n * sizeof *all);
+    if (!all)
+        return CF_ENOMEM;
+    for (size_t i = 0; i < o->n; i++)
+        all[i] = i;
+    cfi_arrow_shape dense = {o->n, 0, 0, all};
+    int st = cfi_arrow_init(&o->arrow, o->n, &dense);
+    free(all);
+    return st;
+}
+
+static const tableau *tableau_of(int method)
+{
+    switch (method) {
+    case CFI_ODE_RK4:
+        return &rk4;
+    case CFI_ODE_DOPRI5:
+        return &dopri5;
+    case CFI_ODE_ROS34PW2:
+        return &ros34pw2;
+    default:
+        return NULL;
+    }
+}
+
 int cfi_ode_init(cfi_ode *o, size_t n, int method, const cfi_ode_opts *opts)
 {
     cfi_ode_opts def = cfi_ode_default_opts();
     const cfi_ode_opts *p = opts ? opts : &def;
-    if (!o || (method != CFI_ODE_RK4 && method != CFI_ODE_DOPRI5))
+    if (!o || !tableau_of(method))
         return CF_EINVAL;
     if (n == 0)
         return CF_EDOM;
@@ -170,7 +262,7 @@ int cfi_ode_init(cfi_ode *o, size_t n, int method, const cfi_ode_opts *opts)
     cfi_ode w = {0};
     w.n = n;
     w.m = p->n_events;
-    w.tab = method == CFI_ODE_RK4 ? &rk4 : &dopri5;
+    w.tab = tableau_of(method);
     w.rtol = p->rtol;
     w.h_min = p->h_min;
     w.h_max = p->h_max;
@@ -182,6 +274,15 @@ int cfi_ode_init(cfi_ode *o, size_t n, int method, const cfi_ode_opts *opts)
     st = allocate(&w);
     if (st)
         return st;
+    if (w.tab->implicit) {
+        w.jac = p->jacobian;
+        w.ros = ros_of_printed();
+        st = allocate_jacobian(&w, p->shape);
+        if (st) {
+            cfi_ode_free(&w);
+            return st;
+        }
+    }
     for (size_t i = 0; i < n; i++)
         w.atol[i] = p->atol_vec ? p->atol_vec[i] : p->atol;
     for (size_t k = 0; p->directions && k < w.m; k++)
@@ -197,6 +298,7 @@ void cfi_ode_free(cfi_ode *o)
     free(o->mem);
     free(o->ints);
     free(o->fired);
+    cfi_arrow_free(&o->arrow);
     memset(o, 0, sizeof *o);
 }
 
@@ -235,9 +337,10 @@ static int call_rhs(cfi_ode *o, cfi_rhs f, void *ctx, double t, const double *y,
     return st > 0 ? CF_EINVAL : st;
 }
 
-/* The scaled error of ode.h, or NaN when y1 or f(t1, y1) is not finite (any
- * non-finite stage with a nonzero b or e weight reaches one of them). */
-static double error_norm(const cfi_ode *o, double h)
+/* The scaled error of ode.h, the error h sum_j e_j k_j, or NaN when y1 or
+ * f(t1, y1) is not finite (any non-finite stage with a nonzero b or e
+ * weight reaches one of them). */
+static double error_norm(const cfi_ode *o, const double *e, double h)
 {
     const tableau *tb = o->tab;
     double sum = 0.0;
@@ -247,10 +350,72 @@ static double error_norm(const cfi_ode *o, double h)
         if (!tb->adaptive)
             continue;
         double sk = o->atol[i] + o->rtol * fmax(fabs(o->y0[i]), fabs(o->y1[i]));
-        double q = h * stage_sum(tb->e, o->k, KEND + 1, i) / sk;
+        double q = h * stage_sum(e, o->k, KEND + 1, i) / sk;
         sum += q * q;
     }
     return sqrt(sum / (double)o->n);
+}
+
+/* ---- one ROS34PW2 step -------------------------------------------------- */
+
+/* J at (t0, y0), once per state: the attempts of a step share it. */
+static int ensure_jacobian(cfi_ode *o, void *ctx, double t0)
+{
+    if (o->jac_ok)
+        return CF_OK;
+    cfi_jacobian *J = &o->arrow.jac;
+    J->evals = 0;
+    memset(J->dfdt, 0, o->n * sizeof *J->dfdt);
+    o->n_jac++;
+    int st = o->jac(t0, o->y0, o->k[0], J, ctx);
+    o->n_rhs += J->evals;
+    if (st)
+        return st > 0 ? CF_EINVAL : st;
+    o->jac_ok = 1;
+    return CF_OK;
+}
+
+/* The right-hand side of stage i's solve, into u = k[1 + i]. */
+static void stage_rhs(cfi_ode *o, int i, double h, const double *fi)
+{
+    const cfi_ode_ros *r = &o->ros;
+    double *u = o->k[1 + i], ft = h * r->gsum[i];
+    const double *dfdt = o->arrow.jac.dfdt;
+    for (size_t c = 0; c < o->n; c++)
+        u[c] = fi[c] + stage_sum(r->c[i], o->k, 1 + i, c) / h + ft * dfdt[c];
+}
+
+/* The four stages and the end evaluation; a singular sigma I - J reports
+ * a non-finite error, which halves h. */
+static int ros_attempt(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double h, double t1,
+                       double *err)
+{
+    const cfi_ode_ros *r = &o->ros;
+    int st = ensure_jacobian(o, ctx, t0);
+    if (st)
+        return st;
+    if (cfi_arrow_factor(&o->arrow, 1.0 / (r->gamma * h)) != CF_OK) {
+        *err = NAN;
+        return CF_OK;
+    }
+    for (int i = 0; i < 4; i++) {
+        const double *fi = o->k[0];
+        if (i > 0) {
+            combine(o, o->ytmp, 1.0, r->a[i], 1 + i);
+            st = call_rhs(o, f, ctx, t0 + r->alpha[i] * h, o->ytmp, o->k[5]);
+            if (st)
+                return st;
+            fi = o->k[5];
+        }
+        stage_rhs(o, i, h, fi);
+        cfi_arrow_solve(&o->arrow, o->k[1 + i]);
+    }
+    combine(o, o->y1, 1.0, r->m, 5);
+    st = call_rhs(o, f, ctx, t1, o->y1, o->k[KEND]);
+    if (st)
+        return st;
+    *err = error_norm(o, r->e, 1.0);
+    return CF_OK;
 }
 
 /* Stages from (t0, y0) with step h ending at t1 (t1 is passed so that a step
@@ -259,6 +424,8 @@ static int attempt(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double h, double
                    double *err)
 {
     const tableau *tb = o->tab;
+    if (tb->implicit)
+        return ros_attempt(o, f, ctx, t0, h, t1, err);
     for (int j = 1; j < tb->s; j++) {
         combine(o, o->ytmp, h, tb->a[j], j);
         int st = call_rhs(o, f, ctx, t0 + tb->c[j] * h, o->ytmp, o->k[j]);
@@ -269,7 +436,7 @@ static int attempt(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double h, double
     int st = call_rhs(o, f, ctx, t1, o->y1, o->k[KEND]);
     if (st)
         return st;
-    *err = error_norm(o, h);
+    *err = error_norm(o, tb->e, h);
     return CF_OK;
 }
 
@@ -367,7 +534,8 @@ static double scaled_norm(const cfi_ode *o, const double *v)
     return sqrt(sum / (double)o->n);
 }
 
-/* Hairer, Norsett, Wanner, "Solving ODEs I", II.4 (p. 169), with order 5:
+/* Hairer, Norsett, Wanner, "Solving ODEs I", II.4 (p. 169), with the order
+ * q of the error estimate (5 or 3):
  * h0 from ||y0|| / ||f0||, then an explicit Euler probe estimates ||y''||. */
 static int initial_step(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double span)
 {
@@ -383,7 +551,7 @@ static int initial_step(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double span
         o->ytmp[i] = o->k[1][i] - o->k[0][i];
     double d2 = scaled_norm(o, o->ytmp) / h0;
     double dmax = fmax(d1, d2); /* fmax drops a NaN d2 */
-    double h1 = dmax <= 1e-15 ? fmax(1e-6, h0 * 1e-3) : pow(0.01 / dmax, 0.2);
+    double h1 = dmax <= 1e-15 ? fmax(1e-6, h0 * 1e-3) : pow(0.01 / dmax, o->tab->err_root);
     double h = fmin(100.0 * h0, h1);
     o->h_next = isfinite(h) && h > 0 ? h : h0;
     return CF_OK;
@@ -401,6 +569,7 @@ static int begin_step(cfi_ode *o, cfi_rhs f, void *ctx, double t0, const double 
         o->have_state = 1;
         o->fsal_ok = 0;
         o->events_ok = 0;
+        o->jac_ok = 0;
     }
     memcpy(o->y0, y, bytes);
     if (!o->fsal_ok) {
@@ -433,7 +602,7 @@ static double step_floor(const cfi_ode *o, double t0)
 
 static double grow_factor(const cfi_ode *o, double err, int after_reject)
 {
-    double fac = err > 0 ? SAFETY * pow(err, -0.2) : o->facmax;
+    double fac = err > 0 ? SAFETY * pow(err, -o->tab->err_root) : o->facmax;
     return fmin(after_reject ? 1.0 : o->facmax, fmax(o->facmin, fac));
 }
 
@@ -469,7 +638,7 @@ static int accepted_step(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double t_e
         if (!o->tab->adaptive)
             return CF_ENONFINITE;
         o->n_rejected++;
-        h *= isfinite(err) ? fmax(o->facmin, SAFETY * pow(err, -0.2)) : 0.5;
+        h *= isfinite(err) ? fmax(o->facmin, SAFETY * pow(err, -o->tab->err_root)) : 0.5;
         if (h < step_floor(o, t0))
             return CF_ESTEPSIZE;
         landing = 0; /* h shrank by at least SAFETY: t0 + h < t_end */
@@ -644,6 +813,7 @@ static void commit(cfi_ode *o, double *t, double *y, const trial *tr, size_t n_f
     else
         swap_ptr(&o->k[0], &o->k[KEND]);
     o->h_next = tr->h_next;
+    o->jac_ok = 0;
     o->n_fired = n_fired;
     o->n_accepted++;
 }

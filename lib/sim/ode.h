@@ -3,8 +3,9 @@
  *
  * A system is a flat state y of n doubles and a right-hand side f(t, y); the
  * layer knows nothing about bearings. In the spirit of GSL odeiv2 it has a
- * step type (classical RK4 at a fixed step, the paper's method, or the
- * Dormand-Prince 5(4) pair with error control), a controller and an evolve
+ * step type (classical RK4 at a fixed step, the paper's method, the
+ * Dormand-Prince 5(4) pair with error control, or the linearly implicit
+ * ROS34PW2 for stiff systems), a controller and an evolve
  * call that advances by one accepted step; like SUNDIALS CVODE it locates
  * event roots inside a step and offers a continuous extension (dense output)
  * of the last accepted step.
@@ -36,27 +37,46 @@
  * Only the signs at the ends of each step are compared: two crossings
  * inside one step go unseen; h_max bounds the step if that matters.
  *
- * Error control (DOPRI5): the scaled error of a step from y0 to y1 is
+ * Error control (DOPRI5, ROS34PW2): the scaled error of a step from y0 to
+ * y1 is
  *     err = sqrt( mean_i ( e_i / (atol_i + rtol max(|y0_i|, |y1_i|)) )^2 ),
- * e_i the difference of the 5th and embedded 4th order solutions; a step is
- * accepted when err <= 1. The next step is (I-controller, no PI term)
- *     h_new = h min(facmax, max(facmin, 0.9 err^(-1/5))),
- * with facmax replaced by 1 right after a rejection. A step whose stages or
+ * e_i the difference of the solution and the embedded one (orders 5 and 4,
+ * or 3 and 2); a step is accepted when err <= 1. The next step is
+ * (I-controller, no PI term)
+ *     h_new = h min(facmax, max(facmin, 0.9 err^(-1/q))),
+ * q = 5 (DOPRI5) or 3 (ROS34PW2), the order of the error estimate, with
+ * facmax replaced by 1 right after a rejection. A step whose stages or
  * error are not finite is rejected with h halved. A rejection that asks for
  * h below max(h_min, 16 DBL_EPSILON |t|, DBL_MIN) returns CF_ESTEPSIZE.
  * The first step is opts.h, or Hairer's estimate (one extra evaluation).
  * RK4 takes opts.h always (shorter only to land on t_end or an event).
  *
- * Both methods evaluate f(t1, y1) at the end of a step and reuse it as the
- * first stage of the next (first same as last, FSAL): after the first step
- * RK4 costs 4 evaluations per step and DOPRI5 6. The layer notices when the
- * caller changed t or y between two calls (it keeps a copy of the last
- * state) and then recomputes f and the event values; if the caller changed
- * what f computes (the context), it must call cfi_ode_restart.
+ * ROS34PW2 (Rang & Angermann, "New Rosenbrock W-methods of order 3 for
+ * partial differential algebraic equations of index 1", BIT 45 (2005)
+ * 761-787; the coefficients as printed there): four stages, each a linear solve with sigma I - J,
+ * sigma = 1/(gamma h), gamma = 0.4358665215. It is L-stable (its stability
+ * function vanishes at infinity) and stiffly accurate, and as a W-method it
+ * keeps order 3 with any approximation J of the Jacobian: a hook the caller
+ * gives (opts.jacobian) fills J at the start of each step, in the arrow
+ * shape of arrow.h (opts.shape; NULL: dense), with d f / dt for a
+ * non-autonomous f. Couplings the hook leaves out cost stability where they
+ * are stiff, never order. A step costs the evaluations of f below, the
+ * hook's work (counted in n_rhs as the evaluations of f the hook reports)
+ * and one factorisation per attempt. A singular sigma I - J rejects the
+ * step with h halved.
+ *
+ * Every method evaluates f(t1, y1) at the end of a step and reuses it as
+ * the first stage of the next (first same as last, FSAL): after the first
+ * step RK4 costs 4 evaluations per step, DOPRI5 6 and ROS34PW2 4. The
+ * layer notices when the caller changed t or y between two calls (it keeps
+ * a copy of the last state) and then recomputes f, the event values and J;
+ * if the caller changed what f computes (the context), it must call
+ * cfi_ode_restart.
  *
  * Dense output: DOPRI5 uses Hairer's continuous extension (order 4, local
- * error O(h^5)); RK4 uses the cubic Hermite interpolant of y and f at both
- * ends of the step (local error O(h^4), i.e. order 3).
+ * error O(h^5)); RK4 and ROS34PW2 use the cubic Hermite interpolant of y
+ * and f at both ends of the step (local error O(h^4), i.e. order 3: for
+ * ROS34PW2 the order of the method itself).
  *
  * No global state: two cfi_ode structs are independent (may run on two
  * threads). Nothing here allocates after cfi_ode_init.
@@ -67,11 +87,13 @@
 #include <stddef.h>
 
 #include "common/common.h"
+#include "sim/arrow.h"
 
 /* Step types of cfi_ode_init. */
 enum {
-    CFI_ODE_RK4 = 0,   /* classical 4th-order Runge-Kutta, fixed step opts.h */
-    CFI_ODE_DOPRI5 = 1 /* Dormand-Prince 5(4), 7 stages with FSAL, adaptive */
+    CFI_ODE_RK4 = 0,     /* classical 4th-order Runge-Kutta, fixed step opts.h */
+    CFI_ODE_DOPRI5 = 1,  /* Dormand-Prince 5(4), 7 stages with FSAL, adaptive */
+    CFI_ODE_ROS34PW2 = 2 /* Rosenbrock W-method 3(2), 4 stages, L-stable, adaptive */
 };
 
 /* dydt = f(t, y). Returns 0, or a negative cf_status (e.g. CF_ESTOPPED) that
@@ -81,6 +103,12 @@ typedef int (*cfi_rhs)(double t, const double *y, double *dydt, void *ctx);
 /* Fills g[0..m-1]; a root of g_k is an event. Called with the ctx of
  * cfi_ode_step. */
 typedef void (*cfi_events)(double t, const double *y, double *g, void *ctx);
+
+/* Fills J (arrow.h) at (t, y), f = f(t, y) given, and adds to J->evals
+ * the evaluations of f its differences cost. Returns 0 or a negative
+ * cf_status, which cfi_ode_step returns unchanged. */
+typedef int (*cfi_jac)(double t, const double *y, const double *f, cfi_jacobian *J,
+                       void *ctx);
 
 /* Settings of cfi_ode_init; start from cfi_ode_default_opts(). */
 typedef struct cfi_ode_opts {
@@ -98,7 +126,20 @@ typedef struct cfi_ode_opts {
     const int *directions; /* m entries: +1 rising roots only, -1 falling only,
                               0 both; NULL = all both. Copied. */
     double t_tol;    /* event time tolerance, >= 0, s; 0 = 1e-12 max(1, |t|) */
+    cfi_jac jacobian; /* ROS34PW2: required; the others ignore it */
+    const cfi_arrow_shape *shape; /* ROS34PW2: J's shape, copied; NULL = dense */
 } cfi_ode_opts;
+
+/* A linearly implicit method in the form without matrix products (Hairer &
+ * Wanner, "Solving ODEs II", IV.7, (7.25)): stage i solves
+ *     (sigma I - J) u_i = f(t0 + alpha_i h, y0 + sum_j a_ij u_j)
+ *                         + sum_j c_ij u_j / h + gsum_i h f_t,
+ * y1 = y0 + sum m_i u_i, the error sum e_i u_i. The weights index the
+ * layer's stage vectors k[], u_i being k[1 + i]. */
+typedef struct cfi_ode_ros {
+    double gamma, alpha[4], gsum[4];
+    double a[4][5], c[4][5], m[5], e[7];
+} cfi_ode_ros;
 
 /* The integrator. Fields are read-only for callers; cfi_ode_init sets them. */
 typedef struct cfi_ode {
@@ -107,10 +148,14 @@ typedef struct cfi_ode {
     const struct cfi_ode_tableau *tab;
     double rtol, h_min, h_max, facmin, facmax, t_tol;
     cfi_events events;
+    cfi_jac jac;       /* ROS34PW2's Jacobian hook, else NULL */
+    cfi_ode_ros ros;   /* ROS34PW2's coefficients */
+    cfi_arrow arrow;   /* ROS34PW2: J and its factorisation */
     /* workspace, one allocation each */
     double *mem;
     double *y0, *y1, *ytmp, *y_last, *atol; /* n each */
-    double *k[7];                           /* stages; k[6] = f(t1, y1) */
+    double *k[7];                           /* stages; k[6] = f(t1, y1); ROS34PW2:
+                                               k[1..4] = u_1..u_4, k[5] scratch */
     double *r[5], *r_new[5];                /* dense coefficients: last step, trial */
     double *g0, *g1, *ga, *gc;              /* m each: g at t0, at t1, bracket scratch */
     int *ints;
@@ -122,6 +167,7 @@ typedef struct cfi_ode {
     int have_state;    /* y_last, t_last are set */
     int fsal_ok;       /* k[0] = f(t_last, y_last) */
     int events_ok;     /* g0, side belong to (t_last, y_last) */
+    int jac_ok;        /* ROS34PW2: J belongs to (t_last, y_last) */
     double h_next;     /* step to try next; 0 = not yet estimated. s */
     int dense_ok;      /* r holds the last accepted step */
     double dense_t0, dense_h, dense_t1; /* r is y(dense_t0 + theta dense_h), valid
@@ -132,7 +178,9 @@ typedef struct cfi_ode {
     unsigned long n_accepted; /* steps returned with CF_OK */
     unsigned long n_rejected; /* attempts that failed the error test, the
                                  re-integration to an event included */
-    unsigned long n_rhs;      /* calls of f, failed ones included */
+    unsigned long n_rhs;      /* calls of f, failed ones included, and the
+                                 evaluations the Jacobian hook reports */
+    unsigned long n_jac;      /* calls of the Jacobian hook */
 } cfi_ode;
 
 /* The defaults documented in cfi_ode_opts. */
@@ -142,7 +190,8 @@ cfi_ode_opts cfi_ode_default_opts(void);
  * Allocate the workspace for dimension n >= 1 and the given step type.
  * opts NULL means the defaults (fine for DOPRI5; RK4 needs opts->h).
  * Returns CF_OK, CF_EINVAL (o NULL, unknown method, NaN/inf option, events
- * missing for m > 0), CF_EDOM (a value out of range) or CF_ENOMEM; o is
+ * missing for m > 0, ROS34PW2 without a Jacobian hook or with a shape that
+ * does not cover 0..n-1 once), CF_EDOM (a value out of range) or CF_ENOMEM; o is
  * untouched on failure.
  */
 int cfi_ode_init(cfi_ode *o, size_t n, int method, const cfi_ode_opts *opts);

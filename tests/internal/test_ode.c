@@ -2,7 +2,9 @@
  * test_ode.c - the ODE layer (lib/sim/ode.h) against analytic solutions and
  * properties: convergence orders, tolerance proportionality, dense output,
  * event location, exact restore after failures, landing on t_end,
- * determinism and argument checks.
+ * determinism and argument checks; for the linearly implicit ROS34PW2 its
+ * order with exact and with wrong Jacobians (a W-method) and its
+ * L-stability on a stiff problem.
  */
 #include <float.h>
 #include <string.h>
@@ -122,6 +124,61 @@ static int switched_force(double t, const double *y, double *dydt, void *ctx)
     return 0;
 }
 
+/* The oscillator's Jacobian [[0, 1], [-1, 0]] times the factor in the
+ * context (1: exact; anything else: the wrong J a W-method tolerates). */
+static int oscillator_jacobian(double t, const double *y, const double *f, cfi_jacobian *J,
+                               void *ctx)
+{
+    (void)t;
+    (void)y;
+    (void)f;
+    double scale = ctx ? *(const double *)ctx : 1.0;
+    J->border[1] = scale;
+    J->border[2] = -scale;
+    return 0;
+}
+
+/* J = 0: exact for a constant rate, an explicit W-method otherwise. */
+static int zero_jacobian(double t, const double *y, const double *f, cfi_jacobian *J,
+                         void *ctx)
+{
+    (void)t;
+    (void)y;
+    (void)f;
+    (void)J;
+    (void)ctx;
+    return 0;
+}
+
+/* y' = -STIFF (y - cos t), the Prothero-Robinson test: the solution is
+ * drawn to within 1/STIFF of cos t in 1/STIFF s, then follows it. */
+#define STIFF 1e6
+static int prothero_robinson(double t, const double *y, double *dydt, void *ctx)
+{
+    (void)ctx;
+    dydt[0] = -STIFF * (y[0] - cos(t));
+    return 0;
+}
+
+static int prothero_robinson_jacobian(double t, const double *y, const double *f,
+                                      cfi_jacobian *J, void *ctx)
+{
+    (void)y;
+    (void)f;
+    (void)ctx;
+    J->border[0] = -STIFF;
+    J->dfdt[0] = -STIFF * sin(t);
+    return 0;
+}
+
+/* Its exact solution from y(0) = 1: the particular one, (L^2 cos t + L sin
+ * t) / (L^2 + 1), plus what is left of the start, 1/(L^2 + 1) e^(-L t). */
+static double prothero_robinson_exact(double t)
+{
+    double l2 = STIFF * STIFF;
+    return (l2 * cos(t) + STIFF * sin(t) + exp(-STIFF * t)) / (l2 + 1.0);
+}
+
 /* ---- helpers ------------------------------------------------------------ */
 
 static void init_ok(cfi_ode *o, size_t n, int method, const cfi_ode_opts *opts)
@@ -170,6 +227,15 @@ static cfi_ode_opts fixed_dopri5(double h)
     p.h_max = h;
     p.rtol = 1.0;
     p.atol = 1.0;
+    return p;
+}
+
+/* ROS34PW2 at the fixed step h, as fixed_dopri5, with the oscillator's
+ * exact Jacobian. */
+static cfi_ode_opts fixed_ros(double h)
+{
+    cfi_ode_opts p = fixed_dopri5(h);
+    p.jacobian = oscillator_jacobian;
     return p;
 }
 
@@ -245,11 +311,117 @@ static void test_dopri5_tolerance_proportionality(void **state)
     assert_rel(exponent, 0.2, 0.1);
 }
 
+/* The slope of log err against log h over the runs of PERIODS4 / (steps 2^i),
+ * i < count, by least squares: the order of convergence. */
+static double fitted_order(int method, cfi_ode_opts (*opts)(double), int steps, int count)
+{
+    double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+    for (int i = 0; i < count; i++) {
+        cfi_ode_opts p = opts(PERIODS4 / (steps << i));
+        cfi_ode s;
+        double x = log(PERIODS4 / (steps << i)), y = log(oscillator_run(method, &p, PERIODS4, &s));
+        assert_int_equal(s.n_rejected, 0);
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+    }
+    return (count * sxy - sx * sy) / (count * sxx - sx * sx);
+}
+
+static void test_ros34pw2_order(void **state)
+{
+    (void)state;
+    /* order 3 over h = 8 pi / 400 .. 8 pi / 3200, printed to one decimal:
+     * the fit must round to 3.0 */
+    double order = fitted_order(CFI_ODE_ROS34PW2, fixed_ros, 400, 4);
+    print_message("ROS34PW2, exact J: order %.1f (%.4f)\n", order, order);
+    assert_abs(order, 3.0, 0.05);
+}
+
+/* The same with J twice the true one, and with J = 0 (an explicit method):
+ * a W-method's order conditions hold for any J. */
+static cfi_ode_opts fixed_ros_zero_j(double h)
+{
+    cfi_ode_opts p = fixed_dopri5(h);
+    p.jacobian = zero_jacobian;
+    return p;
+}
+
+static int doubled_jacobian(double t, const double *y, const double *f, cfi_jacobian *J,
+                            void *ctx)
+{
+    (void)ctx;
+    double two = 2.0;
+    return oscillator_jacobian(t, y, f, J, &two);
+}
+
+static cfi_ode_opts fixed_ros_doubled_j(double h)
+{
+    cfi_ode_opts p = fixed_dopri5(h);
+    p.jacobian = doubled_jacobian;
+    return p;
+}
+
+static void test_ros34pw2_order_with_wrong_jacobian(void **state)
+{
+    (void)state;
+    double order = fitted_order(CFI_ODE_ROS34PW2, fixed_ros_zero_j, 400, 4);
+    print_message("ROS34PW2, J = 0: order %.1f (%.4f)\n", order, order);
+    assert_abs(order, 3.0, 0.05);
+    order = fitted_order(CFI_ODE_ROS34PW2, fixed_ros_doubled_j, 400, 4);
+    print_message("ROS34PW2, J = 2 x exact: order %.1f (%.4f)\n", order, order);
+    assert_abs(order, 3.0, 0.05);
+}
+
+/* y' = -1e6 (y - cos t) over [0, 1]: an explicit method is held to steps of
+ * about 3e-6 s (DOPRI5's stability interval along the negative axis is
+ * some 3.3 / 1e6); an L-stable one takes steps set by cos t alone. */
+static void test_ros34pw2_l_stable(void **state)
+{
+    (void)state;
+    cfi_ode_opts p = cfi_ode_default_opts();
+    p.jacobian = prothero_robinson_jacobian;
+    p.rtol = 1e-6;
+    p.atol = 1e-9;
+    cfi_ode o;
+    init_ok(&o, 1, CFI_ODE_ROS34PW2, &p);
+    double t = 0.0, y[1] = {1.0};
+    assert_int_equal(integrate(&o, prothero_robinson, NULL, &t, y, 1.0), CF_OK);
+    print_message("ROS34PW2 on y' = -1e6 (y - cos t): %lu steps, %lu rejected, error %.2e\n",
+                  o.n_accepted, o.n_rejected, fabs(y[0] - prothero_robinson_exact(1.0)));
+    /* the mean step is above 1e-3 s, 1000 times the time constant (DOPRI5
+     * would need some 3e5 steps) */
+    assert_true(o.n_accepted < 1000);
+    /* the problem contracts errors at once, so the error stays of the size
+     * of one step's, the tolerance: 10 x rtol covers the controller's
+     * safety margin */
+    assert_abs(y[0], prothero_robinson_exact(1.0), 1e-5);
+    cfi_ode_free(&o);
+    /* ten fixed steps of 0.1 s, h/tau = 1e5: R(-1e5) ~ 3e-6 damps the
+     * start's transient, and what is left is the error on cos t that the
+     * stiffness damps too, of the order h^2 / STIFF = 1e-8 or below (the
+     * order-reduced error of a stiffly accurate method on this problem;
+     * 4.8e-10 measured) */
+    p = fixed_dopri5(0.1);
+    p.jacobian = prothero_robinson_jacobian;
+    init_ok(&o, 1, CFI_ODE_ROS34PW2, &p);
+    t = 0.0;
+    y[0] = 1.0;
+    assert_int_equal(integrate(&o, prothero_robinson, NULL, &t, y, 1.0), CF_OK);
+    assert_int_equal(o.n_accepted, 10);
+    print_message("ten steps of 0.1 s: error %.2e\n", fabs(y[0] - prothero_robinson_exact(1.0)));
+    assert_abs(y[0], prothero_robinson_exact(1.0), 1e-8);
+    cfi_ode_free(&o);
+}
+
 /* Largest dense-output error inside one step of size h from t0 = 0.7 (where
  * no derivative of the solution vanishes), at theta = 0.1 .. 0.9. */
 static double dense_error(int method, double h)
 {
-    cfi_ode_opts p = method == CFI_ODE_RK4 ? rk4_opts(h) : fixed_dopri5(h);
+    cfi_ode_opts p = method == CFI_ODE_RK4      ? rk4_opts(h)
+                     : method == CFI_ODE_DOPRI5 ? fixed_dopri5(h)
+                                                : fixed_ros(h);
     cfi_ode o;
     init_ok(&o, 2, method, &p);
     double t0 = 0.7, t = t0, y[2] = {cos(t0), -sin(t0)}, yd[2];
@@ -282,6 +454,11 @@ static void test_dense_output_order(void **state)
                    0.25);
         assert_rel(dense_error(CFI_ODE_RK4, 0.5 * h) / dense_error(CFI_ODE_RK4, 0.25 * h), 16.0,
                    0.25);
+        /* ROS34PW2's Hermite interpolant: O(h^4) too, its step's own local
+         * error O(h^4) included */
+        assert_rel(dense_error(CFI_ODE_ROS34PW2, 0.5 * h) /
+                       dense_error(CFI_ODE_ROS34PW2, 0.25 * h),
+                   16.0, 0.25);
     }
 }
 
@@ -317,6 +494,7 @@ static void check_event_on_a_line(int method)
 {
     cfi_ode_opts p = with_events(y_minus_03, NULL);
     p.h = method == CFI_ODE_RK4 ? 0.07 : 0.0; /* RK4 steps past 0.3 at 0.35 */
+    p.jacobian = zero_jacobian;               /* ROS34PW2's, exact for y' = 1 */
     cfi_ode o;
     init_ok(&o, 1, method, &p);
     double t = 0.0, y[1] = {0.0}, t_event = NAN;
@@ -327,7 +505,7 @@ static void check_event_on_a_line(int method)
             assert_int_equal(o.fired[0].k, 0);
             assert_int_equal(o.fired[0].direction, 1);
             t_event = t;
-            /* both methods are exact for y' = 1: y = t up to a few roundings */
+            /* every method is exact for y' = 1: y = t up to a few roundings */
             assert_abs(y[0], t, 4 * DBL_EPSILON);
         }
         fired += (int)o.n_fired;
@@ -343,6 +521,7 @@ static void test_event_on_a_line(void **state)
     (void)state;
     check_event_on_a_line(CFI_ODE_DOPRI5);
     check_event_on_a_line(CFI_ODE_RK4);
+    check_event_on_a_line(CFI_ODE_ROS34PW2);
 }
 
 static void test_event_zero_at_start_does_not_fire(void **state)
@@ -891,6 +1070,9 @@ int main(void)
         cmocka_unit_test(test_rk4_order),
         cmocka_unit_test(test_dopri5_order_at_fixed_step),
         cmocka_unit_test(test_dopri5_tolerance_proportionality),
+        cmocka_unit_test(test_ros34pw2_order),
+        cmocka_unit_test(test_ros34pw2_order_with_wrong_jacobian),
+        cmocka_unit_test(test_ros34pw2_l_stable),
         cmocka_unit_test(test_dense_output_order),
         cmocka_unit_test(test_dense_output_range),
         cmocka_unit_test(test_event_on_a_line),
