@@ -510,6 +510,14 @@ run simulate --duration 0.02 --integrator rk4 --set integrator=1
 check "simulate --set integrator=1 after --integrator rk4 wins" cmp -s "$tmp/out" "$tmp/sim"
 run simulate --duration 0.02 --set integrator=1 --integrator rk4
 check "simulate --integrator rk4 after --set integrator=1 wins" cmp -s "$tmp/out" "$tmp/rk4"
+run simulate --duration 0.02 --integrator ros34pw2
+cp "$tmp/out" "$tmp/ros"
+check "simulate --integrator ros34pw2 runs" ran_ok
+# shellcheck disable=SC2086
+check "simulate --integrator ros34pw2 keys" keys_ok $simulate_keys
+check "simulate ros34pw2 and dopri5 differ" differ "$tmp/ros" "$tmp/sim"
+run simulate --duration 0.02 --set integrator=2
+check "simulate --set integrator=2 is --integrator ros34pw2" cmp -s "$tmp/out" "$tmp/ros"
 
 # --rpm R is shaft_speed = 2 pi R / 60 (simulation.h wants rad/s), computed here
 # as the driver does, so the two runs must agree to the bit; the later of the
@@ -529,8 +537,8 @@ check "simulate --set shaft_speed after --rpm wins" cmp -s "$tmp/out" "$tmp/sim3
 
 check "simulate bad --integrator word" rejected bogus simulate --integrator bogus
 check "simulate --set rtol=-1, refused by the library" rejected rtol=-1 simulate --set rtol=-1
-check "simulate --set integrator=2, refused by the library" \
-    rejected integrator=2 simulate --set integrator=2
+check "simulate --set integrator=3, refused by the library" \
+    rejected integrator=3 simulate --set integrator=3
 check "simulate --set unknown name" rejected nosuch simulate --set nosuch=1
 check "simulate --duration 0" rejected --duration simulate --duration 0
 check "simulate --fs -1" rejected --fs simulate --fs -1
@@ -1146,7 +1154,7 @@ check "--rpm states the range of shaft_speed in r/min" \
 check "--mu states its range" rejected "--mu 0: outside the allowed range (allowed: > 0)" \
     collision --mu 0
 check "a word names the words allowed" \
-    rejected "--integrator bogus: unknown word (allowed: rk4, dopri5)" simulate --integrator bogus
+    rejected "--integrator bogus: unknown word (allowed: rk4, dopri5, ros34pw2)" simulate --integrator bogus
 
 # The mm hint: a length over its maximum whose thousandth is in range.
 check "0.59 for damage_width hints at mm typed as m" \

@@ -130,7 +130,9 @@ extern const cli_word cli_integrator_words[];
 extern const cli_alias cli_integrator_sets;
 #define CLI_OPT_INTEGRATOR                                                          \
     {.flag = "--integrator", .metavar = "NAME", .def = CF_INTEGRATOR_DOPRI5,        \
-     .help = "rk4 (fixed step) or dopri5 (adaptive)", .kind = CLI_WORD,             \
+     .help = "rk4 (fixed step), dopri5 (adaptive) or ros34pw2 (adaptive, linearly " \
+             "implicit: for stiff cases)",                                          \
+     .kind = CLI_WORD,                                                              \
      .words = cli_integrator_words, .sets = &cli_integrator_sets}
 extern const cli_word cli_start_words[];
 extern const cli_alias cli_start_sets;

@@ -25,6 +25,7 @@
 const cli_word cli_integrator_words[] = {
     {"rk4", CF_INTEGRATOR_RK4},
     {"dopri5", CF_INTEGRATOR_DOPRI5},
+    {"ros34pw2", CF_INTEGRATOR_ROS34PW2},
     {NULL, 0.0},
 };
 const cli_alias cli_integrator_sets = {CF_SIM_INTEGRATOR, NULL, NULL, NULL};

@@ -46,7 +46,7 @@
 %   paper's defaults; [] or struct() for none. geometry and stiffness take
 %   the bearing's parameters, frequencies and profile also shaft_speed, static
 %   and simulate every option too. integrator, ball_start, contact_model and
-%   recess_shape also take the words 'rk4'/'dopri5', 'even'/'bunched',
+%   recess_shape also take the words 'rk4'/'dopri5'/'ros34pw2', 'even'/'bunched',
 %   'groove'/'fixed_angle' and 'ellipse'/'lens'/'slot'.
 %
 %   Errors carry the library's message and what is allowed; their identifiers

@@ -14,8 +14,9 @@
  * while it is loaded, keeps its momentum otherwise, and collides with its
  * neighbours through Hertz ball-ball contact (eqs 2.4-2.9).
  *
- * Integrators: fixed-step classical RK4 (the paper's) and adaptive
- * Dormand-Prince 5(4) with dense output. Contact starts and ends, region
+ * Integrators: fixed-step classical RK4 (the paper's), adaptive
+ * Dormand-Prince 5(4) with dense output, and (since 1.2) the adaptive,
+ * linearly implicit ROS34PW2 for the stiff traction modes. Contact starts and ends, region
  * crossings and ball-ball contacts are located as events inside a step.
  *
  * Units: SI throughout (s, m, m/s, m/s^2, rad, rad/s, N, kg, N s/m).
@@ -54,10 +55,12 @@ typedef enum cf_sim_option {
     CF_SIM_FRICTION = 5,      /**< mu, ball-ring traction coefficient */
     CF_SIM_SLIP_SPEED = 6,    /**< slip speed at which traction reaches 76 % of mu Q, m/s */
     CF_SIM_INTEGRATOR = 7,    /**< a cf_integrator value */
-    CF_SIM_STEP = 8,          /**< RK4 step, and the first trial step of DOPRI5, s */
-    CF_SIM_MAX_STEP = 9,      /**< largest DOPRI5 step, s */
-    CF_SIM_RTOL = 10,         /**< DOPRI5 relative tolerance */
-    CF_SIM_ATOL = 11,         /**< DOPRI5 absolute tolerance on ring displacement, m */
+    CF_SIM_STEP = 8,          /**< RK4 step, and the first trial step of the adaptive
+                                   methods (DOPRI5, ROS34PW2), s */
+    CF_SIM_MAX_STEP = 9,      /**< largest step of the adaptive methods, s */
+    CF_SIM_RTOL = 10,         /**< the adaptive methods' relative tolerance */
+    CF_SIM_ATOL = 11,         /**< the adaptive methods' absolute tolerance on ring
+                                   displacement, m */
     CF_SIM_LOCATE_EVENTS = 12, /**< 1: locate discontinuities inside steps; 0: do not */
     CF_SIM_START_AT_EQUILIBRIUM = 13, /**< 1: ring starts at quasi-static equilibrium; 0: at rest at 0 */
     CF_SIM_BALL_START = 14,       /**< a cf_ball_start: how the balls are laid out at the
@@ -180,8 +183,13 @@ typedef enum cf_contact_model {
 
 /** Integrators for CF_SIM_INTEGRATOR. */
 typedef enum cf_integrator {
-    CF_INTEGRATOR_RK4 = 0,   /**< classical 4th-order Runge-Kutta, fixed step */
-    CF_INTEGRATOR_DOPRI5 = 1 /**< Dormand-Prince 5(4), adaptive, dense output */
+    CF_INTEGRATOR_RK4 = 0,     /**< classical 4th-order Runge-Kutta, fixed step */
+    CF_INTEGRATOR_DOPRI5 = 1,  /**< Dormand-Prince 5(4), adaptive, dense output */
+    CF_INTEGRATOR_ROS34PW2 = 2 /**< Rang & Angermann's Rosenbrock W-method 3(2)
+                                    (BIT 45, 2005): linearly implicit, L-stable,
+                                    adaptive, cubic Hermite dense output; its
+                                    steps are not held by the traction's stiff
+                                    mode (docs/performance.md). @since 1.2 */
 } cf_integrator;
 
 /** Per-ball quantities for cf_sim_ball. */

@@ -345,7 +345,15 @@ static void add_pair_forces(const cfi_model *d, const per_eval *e, const half_an
 }
 
 /* The paper's ball model: a ball touching no other is carried at the
- * rolling speed of where it stands, its speed following it there. */
+ * rolling speed of where it stands, its speed following it there; its
+ * angle's and its speed's rates into rate. */
+static void carry_ball(const cfi_model *d, const per_eval *e, double phi, double rate[2])
+{
+    double slope, v = cfi_rolling_speed_at(d, phi, &slope);
+    rate[0] = v * e->per_pitch;
+    rate[1] = slope * rate[0];
+}
+
 static void carry_free_balls(const cfi_model *d, const per_eval *e, const double *y,
                              double *dydt)
 {
@@ -353,10 +361,32 @@ static void carry_free_balls(const cfi_model *d, const per_eval *e, const double
     for (int j = 0; j < d->n; j++) {
         if (cfi_ball_touching(d, j))
             continue;
-        double slope, v = cfi_rolling_speed_at(d, y[L->ball_angle + j], &slope);
-        dydt[L->ball_angle + j] = v * e->per_pitch;
-        dydt[L->ball_speed + j] = slope * dydt[L->ball_angle + j];
+        double rate[2];
+        carry_ball(d, e, y[L->ball_angle + j], rate);
+        dydt[L->ball_angle + j] = rate[0];
+        dydt[L->ball_speed + j] = rate[1];
     }
+}
+
+/* One ball of the orbital and the paper's ball models under the tanh
+ * traction toward its rolling speed, its neighbours left out: its
+ * acceleration (m/s^2), its load added to the ring's forces f. */
+static CFI_INLINE double orbital_ball(const cfi_model *d, const per_eval *e, half_angle h,
+                                      double phi, double speed, const double *pose,
+                                      double f[CFI_POSE])
+{
+    cfi_ball_contact c =
+        contact_on(d, pose, cfi_raceway_quick(&d->recess, phi), h, speed, NULL);
+    double lift = 0.0, pull = 0.0;
+    if (d->gravity != 0.0)
+        gravity_on(d, h, &lift, &pull);
+    push_ring(d, h, c.line.normal, c.force, f);
+    double accel =
+        traction(d, e, c.force, c.outer_load, c.raceway.rolling_radius, speed, lift) *
+        e->per_ball_mass;
+    if (pull != 0.0)
+        accel += pull * e->per_ball_mass;
+    return accel;
 }
 
 /* The orbital and the paper's ball models: each ball's orbit under the
@@ -369,17 +399,7 @@ static void orbital_balls(const cfi_model *d, const per_eval *e, const half_angl
     const double *phi = y + L->ball_angle, *speed = y + L->ball_speed;
     double *accel = dydt + L->ball_speed;
     for (int j = 0; j < d->n; j++) {
-        cfi_ball_contact c =
-            contact_on(d, pose, cfi_raceway_quick(&d->recess, phi[j]), h[j], speed[j], NULL);
-        double lift = 0.0, pull = 0.0;
-        if (d->gravity != 0.0)
-            gravity_on(d, h[j], &lift, &pull);
-        push_ring(d, h[j], c.line.normal, c.force, f);
-        accel[j] = traction(d, e, c.force, c.outer_load, c.raceway.rolling_radius, speed[j],
-                            lift) *
-                   e->per_ball_mass;
-        if (pull != 0.0)
-            accel[j] += pull * e->per_ball_mass;
+        accel[j] = orbital_ball(d, e, h[j], phi[j], speed[j], pose, f);
         dydt[L->ball_angle + j] = speed[j] * e->per_pitch;
     }
     add_pair_forces(d, e, h, y, pose, accel, NULL, NULL, f);
@@ -432,6 +452,21 @@ static double ring_pull(const cfi_model *d, const per_eval *e, const cfi_ball_co
     return -c->force * lean * e->per_pitch;
 }
 
+/* One ball's traction problem of the spin model at angle phi, speed v and
+ * spin w, its neighbours' pushes (m/s^2) and torques (N m) given; its load
+ * added to the ring's forces f. */
+static CFI_INLINE cfi_spin_ball spin_problem(const cfi_model *d, const per_eval *e,
+                                             half_angle h, double phi, double v, double w,
+                                             double push, double twist, const double *pose,
+                                             double f[CFI_POSE])
+{
+    cfi_ball_contact c = contact_on(d, pose, cfi_raceway_quick(&d->recess, phi), h, v, NULL);
+    push_ring(d, h, c.line.normal, c.force, f);
+    cfi_spin_ball b = spin_ball_of(d, e, &c, h, phi, v, w, push, twist);
+    b.push += ring_pull(d, e, &c, h, pose);
+    return b;
+}
+
 /* Every ball's traction problem of the spin model at state y into b (n),
  * each pair's normal force into normal (n), the balls' loads and eq 2.9's
  * added to the ring's forces f. */
@@ -445,13 +480,8 @@ static void spin_problems(const cfi_model *d, const per_eval *e, const half_angl
     memset(push, 0, (size_t)d->n * sizeof *push);
     memset(twist, 0, (size_t)d->n * sizeof *twist);
     add_pair_forces(d, e, h, y, pose, push, normal, twist, f);
-    for (int j = 0; j < d->n; j++) {
-        cfi_ball_contact c =
-            contact_on(d, pose, cfi_raceway_quick(&d->recess, phi[j]), h[j], speed[j], NULL);
-        push_ring(d, h[j], c.line.normal, c.force, f);
-        b[j] = spin_ball_of(d, e, &c, h[j], phi[j], speed[j], w[j], push[j], twist[j]);
-        b[j].push += ring_pull(d, e, &c, h[j], pose);
-    }
+    for (int j = 0; j < d->n; j++)
+        b[j] = spin_problem(d, e, h[j], phi[j], speed[j], w[j], push[j], twist[j], pose, f);
 }
 
 /* The spin model's balls at state y, solved (spin.h): their problems into
@@ -484,12 +514,49 @@ static void spin_balls(const cfi_model *d, const per_eval *e, const half_angle *
     }
 }
 
+void cfi_model_ball_terms(const cfi_model *d, const double *y, const double *pose, int j,
+                          double rates[CFI_BALL_TERMS], double f[CFI_POSE])
+{
+    const cfi_state_layout *L = &d->state;
+    per_eval e = per_eval_of(d);
+    double phi = y[L->ball_angle + j], v = y[L->ball_speed + j];
+    half_angle h = half_of(phi);
+    rates[0] = v * e.per_pitch;
+    rates[2] = 0.0;
+    if (L->spins) {
+        cfi_spin_ball b = spin_problem(d, &e, h, phi, v, y[L->ball_spin + j], 0.0, 0.0, pose, f);
+        cfi_grip g = d->stick_slip ? d->grips[j] : (cfi_grip){0, 0};
+        cfi_spin_motion m = cfi_spin_motion_of(d, &b, g);
+        rates[1] = m.accel;
+        rates[2] = m.spin_accel;
+        return;
+    }
+    rates[1] = orbital_ball(d, &e, h, phi, v, pose, f);
+    if (d->ball_model == CF_BALL_MODEL_PAPER && !cfi_ball_touching(d, j))
+        carry_ball(d, &e, phi, rates);
+}
+
+void cfi_model_ring_rates(const cfi_model *d, const double *y, const double f[CFI_POSE],
+                          double *dydt)
+{
+    const cfi_state_layout *L = &d->state;
+    const double *vel = y + L->ring_vel;
+    for (int i = 0; i < 3; i++) {
+        dydt[L->ring_pos + i] = vel[i];
+        dydt[L->ring_vel + i] = (f[i] - d->damping * vel[i]) / d->ring_mass;
+    }
+    for (int i = 0; L->tilts && i < 2; i++) {
+        double rate = y[L->tilt_rate + i];
+        dydt[L->ring_tilt + i] = rate;
+        dydt[L->tilt_rate + i] = (f[3 + i] - d->tilt_damping * rate) / d->tilt_inertia;
+    }
+}
+
 int cfi_model_rhs(double t, const double *y, double *dydt, void *ctx)
 {
     (void)t;
     const cfi_model *d = ctx;
     const cfi_state_layout *L = &d->state;
-    const double *vel = y + L->ring_vel;
     double f[CFI_POSE] = {0.0, -d->radial_load, d->axial_load, d->moment[0], d->moment[1]};
     double pose[CFI_POSE];
     per_eval e = per_eval_of(d);
@@ -500,15 +567,7 @@ int cfi_model_rhs(double t, const double *y, double *dydt, void *ctx)
         spin_balls(d, &e, h, y, pose, dydt, f);
     else
         orbital_balls(d, &e, h, y, pose, dydt, f);
-    for (int i = 0; i < 3; i++) {
-        dydt[L->ring_pos + i] = vel[i];
-        dydt[L->ring_vel + i] = (f[i] - d->damping * vel[i]) / d->ring_mass;
-    }
-    for (int i = 0; L->tilts && i < 2; i++) {
-        double rate = y[L->tilt_rate + i];
-        dydt[L->ring_tilt + i] = rate;
-        dydt[L->tilt_rate + i] = (f[3 + i] - d->tilt_damping * rate) / d->tilt_inertia;
-    }
+    cfi_model_ring_rates(d, y, f, dydt);
     return 0;
 }
 

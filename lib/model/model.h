@@ -191,6 +191,22 @@ double cfi_rolling_speed_at(const cfi_model *m, double phi, double *slope);
  * just begun to stick taken out of y; whether any of it changed. */
 int cfi_model_settle_spins(cfi_model *m, double *y, const cfi_root *roots, size_t n_roots);
 
+/* The rows of a ball in the derivative: its angle's, its speed's and (with
+ * spins) its spin's rates. */
+enum { CFI_BALL_TERMS = 3 };
+
+/* Ball j alone in state y at the ring's pose: its rows of the derivative
+ * into rates (the spin's 0 without spins), its load on the ring added to
+ * f, its neighbours' pushes and torques and eq 2.9's load left out. For a
+ * Jacobian's blocks: one ball's terms cost about 1/N of a right-hand side. */
+void cfi_model_ball_terms(const cfi_model *m, const double *y, const double *pose, int j,
+                          double rates[CFI_BALL_TERMS], double f[CFI_POSE]);
+
+/* The ring's rows of the derivative (its displacement and velocity, and
+ * with free tilts theirs) in state y under the forces f on it. */
+void cfi_model_ring_rates(const cfi_model *m, const double *y, const double f[CFI_POSE],
+                          double *dydt);
+
 /* cfi_rhs of the ODE layer: ctx is a cfi_model. Always returns 0. */
 int cfi_model_rhs(double t, const double *y, double *dydt, void *ctx);
 

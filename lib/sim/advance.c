@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim/jacobian.h"
 #include "sim/simulation_internal.h"
 
 /* The bound of a step when no stop time lies ahead: none, in effect. */
@@ -32,15 +33,30 @@ static void keep_counters(cf_sim *s)
     cfi_ode_free(&s->ode);
 }
 
+/* The ODE layer's step type of a cf_integrator. */
+static int method_of(double integrator)
+{
+    if (integrator == CF_INTEGRATOR_RK4)
+        return CFI_ODE_RK4;
+    return integrator == CF_INTEGRATOR_ROS34PW2 ? CFI_ODE_ROS34PW2 : CFI_ODE_DOPRI5;
+}
+
 static int build_integrator(cf_sim *s)
 {
-    int rk4 = s->opt[CF_SIM_INTEGRATOR] == CF_INTEGRATOR_RK4;
+    int method = method_of(s->opt[CF_SIM_INTEGRATOR]), rk4 = method == CFI_ODE_RK4;
+    size_t index[CFI_STATE_MAX];
+    cfi_arrow_shape shape;
     cfi_ode_opts o = cfi_ode_default_opts();
     o.h = s->opt[CF_SIM_STEP];
     o.rtol = s->opt[CF_SIM_RTOL];
     o.h_max = rk4 ? 0.0 : s->opt[CF_SIM_MAX_STEP];
     o.atol_vec = s->work; /* copied by cfi_ode_init */
     cfi_model_fill_atol(&s->model, s->opt[CF_SIM_ATOL], s->work);
+    if (method == CFI_ODE_ROS34PW2) {
+        cfi_sim_jacobian_shape(&s->model, index, &shape);
+        o.jacobian = cfi_sim_jacobian;
+        o.shape = &shape; /* copied by cfi_ode_init */
+    }
     int *dir = NULL;
     if (s->opt[CF_SIM_LOCATE_EVENTS] != 0.0) {
         o.n_events = cfi_event_count(s->model.n, s->model.stick_slip);
@@ -51,7 +67,7 @@ static int build_integrator(cf_sim *s)
         o.directions = dir; /* copied by cfi_ode_init */
     }
     keep_counters(s);
-    int rc = cfi_ode_init(&s->ode, s->model.state.size, rk4 ? CFI_ODE_RK4 : CFI_ODE_DOPRI5, &o);
+    int rc = cfi_ode_init(&s->ode, s->model.state.size, method, &o);
     free(dir);
     return rc;
 }

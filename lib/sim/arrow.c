@@ -41,16 +41,19 @@ static int lu_factor(double *a, size_t n, size_t *piv)
 }
 
 /* x = (P L U)^-1 x, x's entries stride apart (a column of a row-major
- * matrix, or a vector at stride 1). */
+ * matrix, or a vector at stride 1). The factorisation swapped whole rows,
+ * L's part included (as LAPACK's getrf does), so every swap comes before
+ * the substitutions. */
 static void lu_solve(const double *a, size_t n, const size_t *piv, double *x, size_t stride)
 {
     for (size_t c = 0; c < n; c++) {
         double s = x[c * stride];
         x[c * stride] = x[piv[c] * stride];
         x[piv[c] * stride] = s;
+    }
+    for (size_t c = 0; c < n; c++)
         for (size_t r = c + 1; r < n; r++)
             x[r * stride] -= a[r * n + c] * x[c * stride];
-    }
     for (size_t c = n; c-- > 0;) {
         for (size_t j = c + 1; j < n; j++)
             x[c * stride] -= a[c * n + j] * x[j * stride];

@@ -16,6 +16,11 @@
 #define KEND 6         /* k[KEND] = f(t1, y1), the next step's first stage */
 #define SAFETY 0.9     /* the controller of ode.h: h * 0.9 err^(-1/q) */
 #define STRETCH 1.01   /* as Hairer's codes: no sliver of a step before t_end */
+/* ROS34PW2 keeps J for this many accepted steps: a W-method keeps its
+ * order with any J, and J changes with the balls' places, slowly beside
+ * the step; 10 takes 0.5 of the evaluations of a J every step on the
+ * paper's scenario (docs/performance.md), and more saves little. */
+#define JAC_MAX_AGE 10
 
 /*
  * An explicit Runge-Kutta method: s stages k[0..s-1], the solution
@@ -372,6 +377,7 @@ static int ensure_jacobian(cfi_ode *o, void *ctx, double t0)
     if (st)
         return st > 0 ? CF_EINVAL : st;
     o->jac_ok = 1;
+    o->jac_age = 0;
     return CF_OK;
 }
 
@@ -638,6 +644,8 @@ static int accepted_step(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double t_e
         if (!o->tab->adaptive)
             return CF_ENONFINITE;
         o->n_rejected++;
+        if (o->jac_age > 0)
+            o->jac_ok = 0; /* an old J may be what failed: the retry has a new one */
         h *= isfinite(err) ? fmax(o->facmin, SAFETY * pow(err, -o->tab->err_root)) : 0.5;
         if (h < step_floor(o, t0))
             return CF_ESTEPSIZE;
@@ -813,7 +821,8 @@ static void commit(cfi_ode *o, double *t, double *y, const trial *tr, size_t n_f
     else
         swap_ptr(&o->k[0], &o->k[KEND]);
     o->h_next = tr->h_next;
-    o->jac_ok = 0;
+    if (++o->jac_age >= JAC_MAX_AGE || n_fired)
+        o->jac_ok = 0; /* J has aged, or f may change at the event */
     o->n_fired = n_fired;
     o->n_accepted++;
 }

@@ -17,7 +17,8 @@
  *    finds the earliest root t* on the dense output and replaces the step by
  *    one from t that ends exactly at t*, then reports the events that fired;
  *  - writes y and t only when it returns CF_OK. On any failure y and t are
- *    bitwise what they were, and so are the layer's caches.
+ *    bitwise what they were, and so are the layer's caches (but ROS34PW2's
+ *    J, below).
  *
  * Events. Each g_k has a side, the sign it had at the start of the step; it
  * crosses when g_k(t1) has the opposite sign (a g_k that only touches 0 has
@@ -57,9 +58,12 @@
  * sigma = 1/(gamma h), gamma = 0.4358665215. It is L-stable (its stability
  * function vanishes at infinity) and stiffly accurate, and as a W-method it
  * keeps order 3 with any approximation J of the Jacobian: a hook the caller
- * gives (opts.jacobian) fills J at the start of each step, in the arrow
- * shape of arrow.h (opts.shape; NULL: dense), with d f / dt for a
- * non-autonomous f. Couplings the hook leaves out cost stability where they
+ * gives (opts.jacobian) fills J in the arrow shape of arrow.h (opts.shape;
+ * NULL: dense), with d f / dt for a non-autonomous f, at the start of a
+ * step, and J is kept for the next steps: it is made anew after 10
+ * accepted steps, after a rejection with a J made at an earlier step, after
+ * an event, and whenever the caches are recomputed (a changed state, a
+ * restart). A failed call may thus leave a new J made at the same (t, y). Couplings the hook leaves out cost stability where they
  * are stiff, never order. A step costs the evaluations of f below, the
  * hook's work (counted in n_rhs as the evaluations of f the hook reports)
  * and one factorisation per attempt. A singular sigma I - J rejects the
@@ -167,7 +171,8 @@ typedef struct cfi_ode {
     int have_state;    /* y_last, t_last are set */
     int fsal_ok;       /* k[0] = f(t_last, y_last) */
     int events_ok;     /* g0, side belong to (t_last, y_last) */
-    int jac_ok;        /* ROS34PW2: J belongs to (t_last, y_last) */
+    int jac_ok;        /* ROS34PW2: J is set (at the start of a recent step) */
+    unsigned jac_age;  /* ROS34PW2: steps accepted since J was made */
     double h_next;     /* step to try next; 0 = not yet estimated. s */
     int dense_ok;      /* r holds the last accepted step */
     double dense_t0, dense_h, dense_t1; /* r is y(dense_t0 + theta dense_h), valid

@@ -61,23 +61,39 @@ static void dense_of(const cfi_arrow *a, const size_t *index, double sigma, doub
         m[i * N + i] += sigma;
 }
 
-static void test_solve_matches_dense_lu(void **state)
+/* Adds -CYCLE P to an m x m part of J, P the cyclic shift: sigma I - J
+ * then has its largest entry of each column off the diagonal, so every
+ * factorisation must pivot, and stays well conditioned (its eigenvalues
+ * sigma + CYCLE w, w the m-th roots of unity, are at least CYCLE - sigma
+ * from 0). */
+#define CYCLE 10.0
+static void add_cycle(double *part, size_t m)
 {
-    (void)state;
+    for (size_t i = 0; i < m; i++)
+        part[i * m + (i + 1) % m] -= CYCLE;
+}
+
+/* The arrow solve against solve_dense on the same matrix; sigma 10 and
+ * entries of at most 0.1 (diagonally dominant: no pivoting), or sigma 1
+ * with the cycles (pivoting everywhere). */
+static void check_against_dense(int pivoting)
+{
     size_t index[N];
     bearing_like_shape(index);
     cfi_arrow_shape shape = {NB, NK, BS, index};
     cfi_arrow a;
     assert_int_equal(cfi_arrow_init(&a, N, &shape), CF_OK);
     uint64_t seed = 14;
-    /* entries of at most 0.1 and sigma 10: every row of sigma I - J is
-     * diagonally dominant (at most 48 x 0.1 off the diagonal), so its
-     * condition number in the max norm is below 14.9 / 5.1 < 3 */
-    double sigma = 10.0;
+    double sigma = pivoting ? 1.0 : 10.0;
     fill(a.jac.border, NB * NB, &seed, 0.1);
     fill(a.jac.up, NK * NB * BS, &seed, 0.1);
     fill(a.jac.down, NK * BS * NB, &seed, 0.1);
     fill(a.jac.diag, NK * BS * BS, &seed, 0.1);
+    if (pivoting) {
+        add_cycle(a.jac.border, NB);
+        for (size_t k = 0; k < NK; k++)
+            add_cycle(a.jac.diag + k * BS * BS, BS);
+    }
     static double m[N * N];
     double x[N], lu[N];
     fill(x, N, &seed, 1.0);
@@ -86,12 +102,25 @@ static void test_solve_matches_dense_lu(void **state)
     solve_dense(N, m, lu);
     assert_int_equal(cfi_arrow_factor(&a, sigma), CF_OK);
     cfi_arrow_solve(&a, x);
-    /* both solve the same system with a condition number below 3: they
-     * agree to some tens of ulps of |x| <= 1 */
+    /* both solve the same well-conditioned system (condition number below
+     * 3 without the cycles, some 10 with them): they agree to some hundreds
+     * of ulps of |x| <~ 1 */
     for (size_t i = 0; i < N; i++)
-        assert_abs(x[i], lu[i], 1e-14);
+        assert_abs(x[i], lu[i], 1e-13);
     cfi_arrow_free(&a);
     cfi_arrow_free(&a); /* twice is harmless */
+}
+
+static void test_solve_matches_dense_lu(void **state)
+{
+    (void)state;
+    check_against_dense(0);
+}
+
+static void test_solve_with_pivoting_matches_dense_lu(void **state)
+{
+    (void)state;
+    check_against_dense(1);
 }
 
 /* The second factorisation uses sigma alone, not what the first left. */
@@ -139,6 +168,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_solve_matches_dense_lu),
+        cmocka_unit_test(test_solve_with_pivoting_matches_dense_lu),
         cmocka_unit_test(test_refactor_with_new_sigma),
         cmocka_unit_test(test_shape_checks),
     };

@@ -1035,11 +1035,21 @@ static void test_init_arguments(void **state)
     const int bad_dir[1] = {2};
     p = with_events(height, bad_dir);
     expect_init(CF_EDOM, 2, CFI_ODE_DOPRI5, &p);
+    expect_init(CF_EINVAL, 2, CFI_ODE_ROS34PW2, NULL); /* no Jacobian hook */
+    p = fixed_ros(0.1);
+    const size_t twice[2] = {0, 0};
+    cfi_arrow_shape bad_shape = {2, 0, 0, twice};
+    p.shape = &bad_shape; /* component 1 missing, 0 twice */
+    expect_init(CF_EINVAL, 2, CFI_ODE_ROS34PW2, &p);
     cfi_ode o;
     init_ok(&o, 2, CFI_ODE_DOPRI5, NULL);
     cfi_ode_free(&o);
     cfi_ode_free(&o); /* twice is harmless */
     cfi_ode_free(NULL);
+    p.shape = NULL;
+    init_ok(&o, 2, CFI_ODE_ROS34PW2, &p);
+    cfi_ode_free(&o);
+    cfi_ode_free(&o);
 }
 
 static void test_step_arguments(void **state)

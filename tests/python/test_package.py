@@ -187,7 +187,7 @@ class TestErrors(unittest.TestCase):
             text = self.refusal(cagefree.CagefreeError, cagefree.Simulation, b,
                                 integrator="rk5")
             self.assertIn("integrator = 'rk5'", text)
-            self.assertIn("'rk4' (0), 'dopri5' (1)", text)
+            self.assertIn("'rk4' (0), 'dopri5' (1), 'ros34pw2' (2)", text)
 
     def test_ranges_come_from_the_library(self):
         lo, hi, unit = cagefree.param_range("ball_count")

@@ -8,7 +8,7 @@
  * starts and ends, eq 2.9's term switching), and recess entries and exits.
  * Its samples are recorded in one call, and again in chunks of 1, 7, 1000
  * and 4096 samples, and by calls that end between samples; all must be
- * bitwise the same, for both integrators, and so must the counters and
+ * bitwise the same, for every integrator, and so must the counters and
  * the dispersion measures. The
  * comparison is exact (memcmp): splitting the calls must not change a bit.
  * The same holds for each ball model: the spin model, whose discrete state
@@ -170,6 +170,15 @@ static void test_paper_split(void **state)
     check_kind((run_kind){CF_INTEGRATOR_DOPRI5, CF_BALL_MODEL_PAPER});
 }
 
+/* ROS34PW2 keeps its Jacobian over steps: its age, like the steps, must not
+ * depend on the calls. */
+static void test_ros34pw2_split(void **state)
+{
+    (void)state;
+    check_kind((run_kind){CF_INTEGRATOR_ROS34PW2, CF_BALL_MODEL_ORBITAL});
+    check_kind((run_kind){CF_INTEGRATOR_ROS34PW2, CF_BALL_MODEL_SPIN});
+}
+
 /* An advance between records passes its samples unrecorded; the samples
  * after it are those of an unbroken record, bitwise. */
 static void test_advance_between_records(void **state)
@@ -286,6 +295,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_dopri5_split),
+        cmocka_unit_test(test_ros34pw2_split),
         cmocka_unit_test(test_rk4_split),
         cmocka_unit_test(test_spin_split),
         cmocka_unit_test(test_paper_split),

@@ -431,6 +431,59 @@ static void test_dopri5_tolerance(void **state)
     cf_bearing_free(b);
 }
 
+/* rms and peak of a_y over DURATION_AY s of the paper's scenario under a
+ * ball model, sampled at 20 kHz, with an integrator at rtol and atol,
+ * max_step 1e-3 s (the step then set by accuracy or stability alone). */
+#define DURATION_AY 0.5
+#define FS_AY 20000.0
+static void ay_summary(cf_bearing *b, cf_ball_model model, int integrator, double rtol,
+                       double atol, double out[2])
+{
+    size_t cap = (size_t)(DURATION_AY * FS_AY) + 1, w = 0;
+    double *buf = malloc(cap * CF_SAMPLE_FIELDS * sizeof *buf);
+    assert_non_null(buf);
+    cf_sim *s = new_sim(b);
+    assert_int_equal(cf_sim_set(s, CF_SIM_BALL_MODEL, model), CF_OK);
+    assert_int_equal(cf_sim_set(s, CF_SIM_INTEGRATOR, integrator), CF_OK);
+    assert_int_equal(cf_sim_set(s, CF_SIM_RTOL, rtol), CF_OK);
+    assert_int_equal(cf_sim_set(s, CF_SIM_ATOL, atol), CF_OK);
+    assert_int_equal(cf_sim_set(s, CF_SIM_MAX_STEP, 1e-3), CF_OK);
+    assert_int_equal(cf_sim_record(s, DURATION_AY, FS_AY, buf, cap, &w), CF_OK);
+    assert_int_equal(w, cap);
+    double sum = 0.0, peak = 0.0;
+    for (size_t i = 0; i < w; i++) {
+        double ay = buf[i * CF_SAMPLE_FIELDS + 8];
+        sum += ay * ay;
+        peak = fmax(peak, fabs(ay));
+    }
+    out[0] = sqrt(sum / (double)w);
+    out[1] = peak;
+    cf_sim_free(s);
+    free(buf);
+}
+
+/* ROS34PW2 at the default tolerances against DOPRI5 at rtol 1e-10 (atol
+ * 1e-15 m, so that rtol decides) on the paper's scenario, for the orbital
+ * model (the traction's stiff mode) and the spin model: what users read,
+ * the rms and the peak of a_y, within 0.5 % (the issue's bar; measured:
+ * 0.04 % and 0.3 % orbital, 0.2 % and 0.01 % spin). */
+static void test_ros34pw2_against_reference(void **state)
+{
+    (void)state;
+    cf_bearing *b = paper_bearing();
+    const cf_ball_model models[] = {CF_BALL_MODEL_ORBITAL, CF_BALL_MODEL_SPIN};
+    for (int i = 0; i < 2; i++) {
+        double ref[2], got[2];
+        ay_summary(b, models[i], CF_INTEGRATOR_DOPRI5, 1e-10, 1e-15, ref);
+        ay_summary(b, models[i], CF_INTEGRATOR_ROS34PW2, 1e-6, 1e-10, got);
+        print_message("ball model %d: a_y rms %.6g (reference %.6g), peak %.6g (%.6g)\n",
+                      (int)models[i], got[0], ref[0], got[1], ref[1]);
+        assert_rel(got[0], ref[0], 0.005);
+        assert_rel(got[1], ref[1], 0.005);
+    }
+    cf_bearing_free(b);
+}
+
 /* The two integrators on the paper's scenario, 20 ms: RK4 at its default
  * step and DOPRI5 at its default tolerance agree to 1e-3 of the ring's
  * displacement (each is within ~1e-5 of the reference at these settings,
@@ -624,6 +677,7 @@ int main(void)
         cmocka_unit_test(test_rk4_order),
         cmocka_unit_test(test_dopri5_tolerance),
         cmocka_unit_test(test_integrators_agree),
+        cmocka_unit_test(test_ros34pw2_against_reference),
         cmocka_unit_test(test_damage_sweep),
         cmocka_unit_test(test_stop_keeps_samples),
         cmocka_unit_test(test_deterministic),

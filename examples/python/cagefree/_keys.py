@@ -156,7 +156,7 @@ class Keys:
 # Enumerations whose values the C headers fix for ever (the ABI).
 REGIONS = ("conventional", "entry", "recess", "exit")
 FREQUENCIES = {"ftf": 0, "bpfo": 1, "bpfi": 2, "bsf": 3}
-INTEGRATORS = {"rk4": 0, "dopri5": 1}
+INTEGRATORS = {"rk4": 0, "dopri5": 1, "ros34pw2": 2}
 BALL_STARTS = {"even": 0, "bunched": 1}
 CONTACT_MODELS = {"groove": 0, "fixed_angle": 1}
 BALL_MODELS = {"orbital": 0, "spin": 1, "paper": 2}

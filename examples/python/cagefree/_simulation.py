@@ -114,7 +114,7 @@ class Simulation(Handle):
     gives them, option_names lists them); the handle is then made from it
     by cf_sim_create_from, which finds at once what a first advance would
     find wrong, such as no equilibrium to start from. integrator takes
-    'rk4' or 'dopri5', ball_start 'even' or 'bunched', contact_model
+    'rk4', 'dopri5' or 'ros34pw2', ball_start 'even' or 'bunched', contact_model
     'groove' or 'fixed_angle', as well as their numbers.
 
     Where the balls start: ball_start='even' (the default) spaces them
