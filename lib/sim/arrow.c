@@ -70,7 +70,7 @@ static int check_shape(size_t n, const cfi_arrow_shape *s)
         return CF_EINVAL;
     if (s->nk > 0 && s->bs > (SIZE_MAX - s->nb) / s->nk)
         return CF_EINVAL;
-    if (s->nb + s->nk * s->bs != n)
+    if (s->nb + s->nk * s->bs != n || s->bs > CFI_ARROW_MAX_BLOCK)
         return CF_EINVAL;
     unsigned char *seen = calloc(n, 1);
     if (!seen)
@@ -144,22 +144,32 @@ static void shifted(double *out, const double *in, size_t m, double sigma)
         out[i * m + i] += sigma;
 }
 
-/* Block k: M_kk factored, and its coupling W_k = M_kk^-1 M_kr with
- * M_kr = -down_k, then its share + up_k W_k of S. */
+/* Block k: M_kk^-1 formed (from its LU, a block being a few components:
+ * applying the inverse then costs bs^2 products, not a substitution's
+ * loops), its coupling W_k = M_kk^-1 M_kr with M_kr = -down_k, and its
+ * share + up_k W_k of S. */
 static int factor_block(cfi_arrow *a, size_t k, double sigma)
 {
     const cfi_jacobian *J = &a->jac;
     size_t nb = J->nb, bs = J->bs;
-    double *m = a->blocks + k * bs * bs, *w = a->coupling + k * bs * nb;
+    double *inv = a->blocks + k * bs * bs, *w = a->coupling + k * bs * nb;
+    double m[CFI_ARROW_MAX_BLOCK * CFI_ARROW_MAX_BLOCK];
     size_t *piv = a->pivots + nb + k * bs;
     shifted(m, J->diag + k * bs * bs, bs, sigma);
     if (lu_factor(m, bs, piv) != 0)
         return CF_ENONFINITE;
+    for (size_t i = 0; i < bs * bs; i++)
+        inv[i] = i % (bs + 1) == 0 ? 1.0 : 0.0;
+    for (size_t col = 0; col < bs; col++)
+        lu_solve(m, bs, piv, inv + col, bs);
     const double *down = J->down + k * bs * nb, *up = J->up + k * nb * bs;
-    for (size_t i = 0; i < bs * nb; i++)
-        w[i] = -down[i];
-    for (size_t col = 0; col < nb; col++)
-        lu_solve(m, bs, piv, w + col, nb);
+    for (size_t i = 0; i < bs; i++)
+        for (size_t col = 0; col < nb; col++) {
+            double sum = 0.0;
+            for (size_t l = 0; l < bs; l++)
+                sum -= inv[i * bs + l] * down[l * nb + col];
+            w[i * nb + col] = sum;
+        }
     for (size_t r = 0; r < nb; r++)
         for (size_t i = 0; i < bs; i++)
             for (size_t col = 0; col < nb; col++)
@@ -190,9 +200,15 @@ void cfi_arrow_solve(cfi_arrow *a, double *x)
     for (size_t p = 0; p < a->n; p++)
         g[p] = x[a->index[p]];
     for (size_t k = 0; k < J->nk; k++) {
-        double *z = g + nb + k * bs;
-        const double *up = J->up + k * nb * bs;
-        lu_solve(a->blocks + k * bs * bs, bs, a->pivots + nb + k * bs, z, 1);
+        double *z = g + nb + k * bs, rk[CFI_ARROW_MAX_BLOCK];
+        const double *up = J->up + k * nb * bs, *inv = a->blocks + k * bs * bs;
+        memcpy(rk, z, bs * sizeof *rk);
+        for (size_t i = 0; i < bs; i++) {
+            double sum = 0.0;
+            for (size_t j = 0; j < bs; j++)
+                sum += inv[i * bs + j] * rk[j];
+            z[i] = sum;
+        }
         for (size_t i = 0; i < nb; i++)
             for (size_t j = 0; j < bs; j++)
                 r[i] += up[i * bs + j] * z[j];

@@ -20,10 +20,14 @@
 
 #include <stddef.h>
 
+/* The most components of a block: a block's inverse is formed. */
+#define CFI_ARROW_MAX_BLOCK 8
+
 /* Which components of y are the border, and which each block. */
 typedef struct cfi_arrow_shape {
     size_t nb;            /* border components, >= 1 */
-    size_t nk, bs;        /* blocks, and the components of each (bs >= 1 when nk > 0) */
+    size_t nk, bs;        /* blocks, and the components of each (1 <= bs <=
+                             CFI_ARROW_MAX_BLOCK when nk > 0) */
     const size_t *index;  /* nb + nk bs indices into y: the border's, then block 0's,
                              block 1's, ...; copied */
 } cfi_arrow_shape;
@@ -51,20 +55,22 @@ typedef struct cfi_arrow {
     size_t *index;     /* the shape's, nb + nk bs */
     double *mem;
     double *schur;     /* nb x nb: S, factored in place */
-    double *blocks;    /* nk x bs x bs: M_kk, factored in place */
+    double *blocks;    /* nk x bs x bs: M_kk^-1 */
     double *coupling;  /* nk x bs x nb: M_kk^-1 M_kr */
     double *gathered;  /* nb + nk bs: the right-hand side in the shape's order */
     size_t *pivots;    /* nb + nk bs: S's row swaps, then each block's */
 } cfi_arrow;
 
 /* Check the shape against dimension n (CF_EINVAL: an index out of range,
- * repeated or missing; CF_ENOMEM) and allocate a zero J. */
+ * repeated or missing, or blocks too large; CF_ENOMEM) and allocate a zero
+ * J. */
 int cfi_arrow_init(cfi_arrow *a, size_t n, const cfi_arrow_shape *shape);
 
 /* Release; a may be NULL, and freeing twice is harmless. */
 void cfi_arrow_free(cfi_arrow *a);
 
-/* Factor sigma I - J by LU with partial pivoting of S and of every block.
+/* Factor sigma I - J: LU with partial pivoting of S, and every block's
+ * inverse from its own.
  * CF_OK, or CF_ENONFINITE when a pivot is 0 or not finite (then no solve). */
 int cfi_arrow_factor(cfi_arrow *a, double sigma);
 

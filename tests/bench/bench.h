@@ -73,6 +73,7 @@ int bench_sweep(const bench_opts *o);
 int bench_memory(const bench_opts *o);
 int bench_contact(const bench_opts *o);
 int bench_study(const bench_opts *o);
+int bench_stiff(const bench_opts *o);
 
 /* The memory figure's child: stream `duration` s of the paper's scenario to
  * a CSV file at path, in chunks of one reused buffer. Returns 0 or 1. */

@@ -1,8 +1,8 @@
 /*
  * main.c - the benchmark driver: `bench [--repeats N] [--cli PATH]
  * [--dir DIR] [FIGURE...]` prints the figures named (all by default: rhs,
- * speed, precision, sweep, memory, contact); `bench stream SECONDS FILE` is the
- * child the memory figure measures.
+ * speed, precision, sweep, memory, contact, study, stiff); `bench stream
+ * SECONDS FILE` is the child the memory figure measures.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,7 +18,7 @@ typedef struct figure {
 static const figure figures[] = {
     {"rhs", bench_rhs},           {"speed", bench_speed}, {"precision", bench_precision},
     {"sweep", bench_sweep},       {"memory", bench_memory}, {"contact", bench_contact},
-    {"study", bench_study},
+    {"study", bench_study},       {"stiff", bench_stiff},
 };
 #define FIGURES (sizeof figures / sizeof figures[0])
 
@@ -26,7 +26,8 @@ static int usage(void)
 {
     fprintf(stderr, "usage: bench [--repeats N] [--cli PATH] [--dir DIR] [FIGURE...]\n"
                     "       bench stream SECONDS FILE\n"
-                    "figures: rhs speed precision sweep memory contact study (default: all)\n");
+                    "figures: rhs speed precision sweep memory contact study stiff "
+                    "(default: all)\n");
     return 2;
 }
 

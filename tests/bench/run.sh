@@ -52,6 +52,10 @@ run_all() {
     set -- --repeats "$repeats" --dir "$out"
     [ -n "$cli" ] && set -- "$@" --cli "$cli"
     "$driver" "$@" || status=1
+    if command -v gnuplot >/dev/null 2>&1 && [ -f "$out/work_precision.csv" ]; then
+        gnuplot -e "dir='$out'" tests/bench/work_precision.gp &&
+            echo "work-precision diagrams: $out/work_precision.png"
+    fi
     if python_deps; then
         "$python" tests/bench/reference.py --repeats "$repeats" || status=1
     fi
