@@ -378,6 +378,7 @@ static int ensure_jacobian(cfi_ode *o, void *ctx, double t0)
         return st > 0 ? CF_EINVAL : st;
     o->jac_ok = 1;
     o->jac_age = 0;
+    o->lu_h = 0.0;
     return CF_OK;
 }
 
@@ -400,9 +401,13 @@ static int ros_attempt(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double h, do
     int st = ensure_jacobian(o, ctx, t0);
     if (st)
         return st;
-    if (cfi_arrow_factor(&o->arrow, 1.0 / (r->gamma * h)) != CF_OK) {
-        *err = NAN;
-        return CF_OK;
+    if (o->lu_h != h) {
+        o->lu_h = 0.0;
+        if (cfi_arrow_factor(&o->arrow, 1.0 / (r->gamma * h)) != CF_OK) {
+            *err = NAN;
+            return CF_OK;
+        }
+        o->lu_h = h;
     }
     for (int i = 0; i < 4; i++) {
         const double *fi = o->k[0];
@@ -606,10 +611,16 @@ static double step_floor(const cfi_ode *o, double t0)
     return fmax(o->h_min, fmax(16.0 * DBL_EPSILON * fabs(t0), DBL_MIN));
 }
 
+/* ROS34PW2 keeps its step (and so its factorisation) when the controller
+ * would grow it by less than this, as Hairer & Wanner's RADAU5 does
+ * (quot2 = 1.2): a factorisation costs some of its 4 evaluations of f. */
+#define HOLD_GROWTH 1.2
+
 static double grow_factor(const cfi_ode *o, double err, int after_reject)
 {
     double fac = err > 0 ? SAFETY * pow(err, -o->tab->err_root) : o->facmax;
-    return fmin(after_reject ? 1.0 : o->facmax, fmax(o->facmin, fac));
+    fac = fmin(after_reject ? 1.0 : o->facmax, fmax(o->facmin, fac));
+    return o->tab->implicit && fac >= 1.0 && fac <= HOLD_GROWTH ? 1.0 : fac;
 }
 
 typedef struct trial {

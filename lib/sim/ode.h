@@ -46,7 +46,8 @@
  * (I-controller, no PI term)
  *     h_new = h min(facmax, max(facmin, 0.9 err^(-1/q))),
  * q = 5 (DOPRI5) or 3 (ROS34PW2), the order of the error estimate, with
- * facmax replaced by 1 right after a rejection. A step whose stages or
+ * facmax replaced by 1 right after a rejection; ROS34PW2 keeps h where
+ * the factor is in [1, 1.2], which keeps its factorisation too. A step whose stages or
  * error are not finite is rejected with h halved. A rejection that asks for
  * h below max(h_min, 16 DBL_EPSILON |t|, DBL_MIN) returns CF_ESTEPSIZE.
  * The first step is opts.h, or Hairer's estimate (one extra evaluation).
@@ -173,6 +174,7 @@ typedef struct cfi_ode {
     int events_ok;     /* g0, side belong to (t_last, y_last) */
     int jac_ok;        /* ROS34PW2: J is set (at the start of a recent step) */
     unsigned jac_age;  /* ROS34PW2: steps accepted since J was made */
+    double lu_h;       /* ROS34PW2: the step sigma I - J is factored for, 0 = none */
     double h_next;     /* step to try next; 0 = not yet estimated. s */
     int dense_ok;      /* r holds the last accepted step */
     double dense_t0, dense_h, dense_t1; /* r is y(dense_t0 + theta dense_h), valid
