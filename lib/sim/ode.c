@@ -17,9 +17,9 @@
 #define SAFETY 0.9     /* the controller of ode.h: h * 0.9 err^(-1/q) */
 #define STRETCH 1.01   /* as Hairer's codes: no sliver of a step before t_end */
 /* ROS34PW2 keeps J for this many accepted steps: a W-method keeps its
- * order with any J, and J changes with the balls' places, slowly beside
- * the step; 10 takes 0.5 of the evaluations of a J every step on the
- * paper's scenario (docs/performance.md), and more saves little. */
+ * order with any J, and J mostly changes slowly beside the step; 10 halves
+ * the work of a new J every step where the hook costs some ten evaluations
+ * of f (docs/performance.md), and more saves little. */
 #define JAC_MAX_AGE 10
 
 /*
@@ -612,8 +612,9 @@ static double step_floor(const cfi_ode *o, double t0)
 }
 
 /* ROS34PW2 keeps its step (and so its factorisation) when the controller
- * would grow it by less than this, as Hairer & Wanner's RADAU5 does
- * (quot2 = 1.2): a factorisation costs some of its 4 evaluations of f. */
+ * would grow it by no more than this, as Hairer & Wanner's RADAU5 does
+ * (its quot2 = 1.2): a factorisation can cost as much as an evaluation of
+ * f, a 20 % longer step saves less. */
 #define HOLD_GROWTH 1.2
 
 static double grow_factor(const cfi_ode *o, double err, int after_reject)
