@@ -140,7 +140,7 @@ check-sanitize:
 fuzz:
 	@sh tests/fuzz/run.sh $(FUZZ_SECONDS)
 
-# Benchmarks (not part of `make check`, about 5 minutes; STUDY_POINTS=1000
+# Benchmarks (not part of `make check`, about 7 minutes; STUDY_POINTS=1000
 # makes the study figure the issue's 10^3-point grid, some 6 minutes more): the figures that
 # docs/performance.md quotes, with the NumPy reference. The driver times the
 # internal right-hand side, so it links the static library with -Ilib.

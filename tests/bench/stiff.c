@@ -2,7 +2,8 @@
  * stiff.c - the integrators against each other where the traction's stiff
  * mode matters: work-precision diagrams (the ring's displacement at a
  * fixed time against right-hand-side evaluations and wall time, for RK4,
- * DOPRI5 and ROS34PW2, on the orbital and the spin ball model), and the
+ * DOPRI5 and ROS34PW2, on the orbital ball model, the spin model under
+ * Coulomb's law and the spin model under tanh traction), and the
  * issue's goal rows: the speed-up over DOPRI5 at rtol 1e-6 (the library's
  * defaults) at what users read, the rms and peak of a_y within 0.5 % of a
  * DOPRI5 rtol 1e-10 reference, for the paper's scenario, 8000 r/min and
@@ -28,16 +29,31 @@
 #define GOAL_FS 20000.0   /* their sample rate, Hz: the CLI's default */
 #define GOAL_BAR 0.005    /* a_y rms and peak within 0.5 % of the reference */
 #define FREE_STEP 1e-3    /* max_step of the runs that are not the baseline, s */
-#define GOAL_REPEATS 3    /* the goal rows' repeats at most: some 40 s of runs each */
+#define GOAL_REPEATS 3    /* the goal rows' repeats at most: their runs are long */
+
+/* How the balls move: a ball model and, for the spin model, its traction
+ * law (the orbital model's is always tanh). */
+typedef struct ball_law {
+    const char *name;
+    cf_ball_model model;
+    cf_traction traction;
+} ball_law;
+
+static const ball_law laws[] = {
+    {"orbital", CF_BALL_MODEL_ORBITAL, CF_TRACTION_COULOMB},
+    {"spin", CF_BALL_MODEL_SPIN, CF_TRACTION_COULOMB},
+    {"spin, tanh traction", CF_BALL_MODEL_SPIN, CF_TRACTION_TANH},
+};
+#define LAWS (sizeof laws / sizeof laws[0])
 
 /* One run: a method at a setting (RK4's step, or the adaptive rtol with
  * atol rtol 1e-4 m, the defaults' ratio; max_step FREE_STEP unless
- * keep_max_step), on a ball model, a bearing of `balls` balls (0: the
- * paper's 10), bunched or not, at rpm. */
+ * keep_max_step), under a ball law (NULL: the orbital model), a bearing of
+ * `balls` balls (0: the paper's 10), bunched or not, at rpm. */
 typedef struct stiff_run {
     int integrator;
     double setting;
-    cf_ball_model model;
+    const ball_law *law;
     double rpm;
     int balls, bunched, keep_max_step;
     double atol; /* m; 0: 1e-4 times rtol */
@@ -60,7 +76,10 @@ static cf_sim *make(const stiff_run *r)
     cf_bearing_free(b);
     if (!s)
         return NULL;
-    rc = cf_sim_set(s, CF_SIM_BALL_MODEL, r->model);
+    const ball_law *law = r->law ? r->law : &laws[0];
+    rc = cf_sim_set(s, CF_SIM_BALL_MODEL, law->model);
+    if (rc == CF_OK)
+        rc = cf_sim_set(s, CF_SIM_TRACTION, law->traction);
     if (rc == CF_OK && !r->keep_max_step)
         rc = cf_sim_set(s, CF_SIM_MAX_STEP, FREE_STEP);
     if (rc == CF_OK && r->atol > 0.0)
@@ -132,11 +151,11 @@ static const double dopri5_rtols[] = {1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10}
 static const double ros_rtols[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9};
 #define COUNT(a) (sizeof a / sizeof a[0])
 
-static void wp_method(FILE *csv, cf_ball_model model, int integrator, const double *settings,
+static void wp_method(FILE *csv, size_t law, int integrator, const double *settings,
                       size_t count, const double ref[3], int repeats)
 {
     for (size_t i = 0; i < count; i++) {
-        stiff_run r = {integrator, settings[i], model, 0.0, 0, 0, 0, 0.0};
+        stiff_run r = {integrator, settings[i], &laws[law], 0.0, 0, 0, 0, 0.0};
         wp_point p = wp_measure(&r, ref, repeats);
         char f[BENCH_FIELD];
         if (isnan(p.error)) {
@@ -146,15 +165,15 @@ static void wp_method(FILE *csv, cf_ball_model model, int integrator, const doub
         printf("%-8s %-9.2g %12.3e %10.0f %10.0f  %s\n", method_name(integrator), settings[i],
                p.error, p.steps, p.rhs, bench_format(f, "%.4f", p.wall));
         if (csv)
-            fprintf(csv, "%d,%s,%.3g,%.6e,%.0f,%.0f,%.6e\n", (int)model,
+            fprintf(csv, "%zu,%s,%.3g,%.6e,%.0f,%.0f,%.6e\n", law,
                     method_name(integrator), settings[i], p.error, p.steps, p.rhs,
                     p.wall.median);
     }
 }
 
-static int work_precision(FILE *csv, cf_ball_model model, int repeats)
+static int work_precision(FILE *csv, size_t law, int repeats)
 {
-    stiff_run r = {CF_INTEGRATOR_DOPRI5, WP_REF_RTOL, model, 0.0, 0, 0, 0, 0.0};
+    stiff_run r = {CF_INTEGRATOR_DOPRI5, WP_REF_RTOL, &laws[law], 0.0, 0, 0, 0, 0.0};
     double ref[3], check[3], rhs, steps, wall;
     int rc = displacement(&r, ref, &rhs, &steps, &wall);
     r.setting = 10.0 * WP_REF_RTOL;
@@ -162,17 +181,16 @@ static int work_precision(FILE *csv, cf_ball_model model, int repeats)
         rc = displacement(&r, check, &rhs, &steps, &wall);
     if (bench_check(rc, "the work-precision reference") != CF_OK)
         return 1;
-    printf("\nball model %d (%s): reference DOPRI5 rtol %.0e, |x| = %.4e m, its own error "
+    printf("\nballs %zu (%s): reference DOPRI5 rtol %.0e, |x| = %.4e m, its own error "
            "(against rtol %.0e) %.1e m\n",
-           (int)model, model == CF_BALL_MODEL_SPIN ? "spin" : "orbital", WP_REF_RTOL,
+           law, laws[law].name, WP_REF_RTOL,
            sqrt(ref[0] * ref[0] + ref[1] * ref[1] + ref[2] * ref[2]), 10.0 * WP_REF_RTOL,
            distance(ref, check));
     printf("%-8s %-9s %12s %10s %10s  %s\n", "method", "step/rtol", "error m", "steps",
            "RHS evals", "wall s, median [min-max]");
-    wp_method(csv, model, CF_INTEGRATOR_RK4, rk4_steps, COUNT(rk4_steps), ref, repeats);
-    wp_method(csv, model, CF_INTEGRATOR_DOPRI5, dopri5_rtols, COUNT(dopri5_rtols), ref,
-              repeats);
-    wp_method(csv, model, CF_INTEGRATOR_ROS34PW2, ros_rtols, COUNT(ros_rtols), ref, repeats);
+    wp_method(csv, law, CF_INTEGRATOR_RK4, rk4_steps, COUNT(rk4_steps), ref, repeats);
+    wp_method(csv, law, CF_INTEGRATOR_DOPRI5, dopri5_rtols, COUNT(dopri5_rtols), ref, repeats);
+    wp_method(csv, law, CF_INTEGRATOR_ROS34PW2, ros_rtols, COUNT(ros_rtols), ref, repeats);
     return 0;
 }
 
@@ -216,9 +234,10 @@ static double off(double got, double want) { return fabs(got - want) / fabs(want
 
 /* The goal's candidates beside the baseline, in the order they are tried. */
 static const stiff_run candidates[] = {
-    {CF_INTEGRATOR_DOPRI5, 1e-6, 0, 0, 0, 0, 0, 0.0},
-    {CF_INTEGRATOR_ROS34PW2, 1e-4, 0, 0, 0, 0, 0, 1e-10},
-    {CF_INTEGRATOR_ROS34PW2, 1e-5, 0, 0, 0, 0, 0, 1e-10},
+    {CF_INTEGRATOR_DOPRI5, 1e-6, NULL, 0, 0, 0, 0, 0.0},
+    {CF_INTEGRATOR_ROS34PW2, 1e-4, NULL, 0, 0, 0, 0, 1e-10},
+    {CF_INTEGRATOR_ROS34PW2, 1e-5, NULL, 0, 0, 0, 0, 1e-10},
+    {CF_INTEGRATOR_ROS34PW2, 1e-6, NULL, 0, 0, 0, 0, 1e-10},
 };
 #define CANDIDATES COUNT(candidates)
 
@@ -234,9 +253,9 @@ static const scenario scenarios[] = {
     {"N = 14, bunched start (collisions)", 1800.0, 14, 1},
 };
 
-static stiff_run in_scenario(stiff_run r, const scenario *sc, cf_ball_model model)
+static stiff_run in_scenario(stiff_run r, const scenario *sc, const ball_law *law)
 {
-    r.model = model;
+    r.law = law;
     r.rpm = sc->rpm;
     r.balls = sc->balls;
     r.bunched = sc->bunched;
@@ -264,18 +283,18 @@ static reading side_by_side(const stiff_run *base, const stiff_run *cand, int re
     return c;
 }
 
-static int goal_rows(const scenario *sc, cf_ball_model model, int repeats)
+static int goal_rows(const scenario *sc, const ball_law *law, int repeats)
 {
-    stiff_run ref_run = {CF_INTEGRATOR_DOPRI5, 1e-10, 0, 0, 0, 0, 0, 1e-15};
-    stiff_run base = {CF_INTEGRATOR_DOPRI5, 1e-6, 0, 0, 0, 0, 1, 1e-10};
-    ref_run = in_scenario(ref_run, sc, model);
-    base = in_scenario(base, sc, model);
+    stiff_run ref_run = {CF_INTEGRATOR_DOPRI5, 1e-10, NULL, 0, 0, 0, 0, 1e-15};
+    stiff_run base = {CF_INTEGRATOR_DOPRI5, 1e-6, NULL, 0, 0, 0, 1, 1e-10};
+    ref_run = in_scenario(ref_run, sc, law);
+    base = in_scenario(base, sc, law);
     reading ref = read_run(&ref_run), b = read_run(&base);
     if (!ref.ok || !b.ok)
         return bench_check(CF_ENOMEM, "a goal row's reference or baseline") != CF_OK;
-    printf("\n%s, ball model %s, %.2f s: reference (DOPRI5 rtol 1e-10, atol 1e-15 m) a_y rms "
+    printf("\n%s, balls %s, %.2f s: reference (DOPRI5 rtol 1e-10, atol 1e-15 m) a_y rms "
            "%.4f, peak %.4f m/s^2\n",
-           sc->name, model == CF_BALL_MODEL_SPIN ? "spin" : "orbital", GOAL_SPAN_S, ref.rms,
+           sc->name, law->name, GOAL_SPAN_S, ref.rms,
            ref.peak);
     printf("  %-32s %9s %9s %10s %22s %9s %8s\n", "run", "rms off", "peak off", "RHS evals",
            "wall s [min-max]", "sim s/s", "speed-up");
@@ -285,7 +304,7 @@ static int goal_rows(const scenario *sc, cf_ball_model model, int repeats)
     double best = 0.0;
     const stiff_run *best_run = NULL;
     for (size_t i = 0; i < CANDIDATES; i++) {
-        stiff_run c = in_scenario(candidates[i], sc, model);
+        stiff_run c = in_scenario(candidates[i], sc, law);
         double ratio = NAN;
         bench_summary wall = {NAN, NAN, NAN};
         reading got = side_by_side(&base, &c, repeats, &ratio, &wall);
@@ -306,12 +325,12 @@ static int goal_rows(const scenario *sc, cf_ball_model model, int repeats)
     if (best_run)
         printf("goal: %s, %s: ROS34PW2 4x faster than DOPRI5 rtol 1e-6 within 0.5 %% of a_y "
                "rms and peak: %.2f at rtol %.0e (%s)\n",
-               sc->name, model == CF_BALL_MODEL_SPIN ? "spin" : "orbital", best,
+               sc->name, law->name, best,
                best_run->setting, best >= 4.0 ? "met" : "NOT met");
     else
         printf("goal: %s, %s: ROS34PW2 4x faster than DOPRI5 rtol 1e-6 within 0.5 %% of a_y "
                "rms and peak: no setting within 0.5 %% (NOT met)\n",
-               sc->name, model == CF_BALL_MODEL_SPIN ? "spin" : "orbital");
+               sc->name, law->name);
     return 0;
 }
 
@@ -321,15 +340,14 @@ int bench_stiff(const bench_opts *o)
     snprintf(path, sizeof path, "%s/work_precision.csv", o->dir ? o->dir : ".");
     FILE *csv = fopen(path, "w");
     if (csv)
-        fprintf(csv, "ball_model,method,setting,error_m,steps,rhs_evals,wall_s\n");
+        fprintf(csv, "balls,method,setting,error_m,steps,rhs_evals,wall_s\n");
     printf("\n== STIFF: work-precision, the ring's displacement at t = %.2f s of the paper's "
            "scenario (1800 r/min), adaptive methods at max_step 1e-3 s, events located "
            "(points also in %s)\n",
            WP_SPAN_S, path);
     int status = 0;
-    const cf_ball_model models[] = {CF_BALL_MODEL_ORBITAL, CF_BALL_MODEL_SPIN};
-    for (int m = 0; m < 2; m++)
-        status |= work_precision(csv, models[m], o->repeats);
+    for (size_t law = 0; law < LAWS; law++)
+        status |= work_precision(csv, law, o->repeats);
     if (csv)
         fclose(csv);
     int repeats = o->repeats < GOAL_REPEATS ? o->repeats : GOAL_REPEATS;
@@ -338,7 +356,7 @@ int bench_stiff(const bench_opts *o)
            "(max_step 2e-5 s)\n",
            GOAL_SPAN_S, GOAL_FS, repeats);
     for (size_t i = 0; i < COUNT(scenarios); i++)
-        for (int m = 0; m < 2; m++)
-            status |= goal_rows(&scenarios[i], models[m], repeats);
+        for (size_t law = 0; law < LAWS; law++)
+            status |= goal_rows(&scenarios[i], &laws[law], repeats);
     return status;
 }

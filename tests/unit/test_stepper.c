@@ -436,14 +436,15 @@ static void test_dopri5_tolerance(void **state)
  * max_step 1e-3 s (the step then set by accuracy or stability alone). */
 #define DURATION_AY 0.5
 #define FS_AY 20000.0
-static void ay_summary(cf_bearing *b, cf_ball_model model, int integrator, double rtol,
-                       double atol, double out[2])
+static void ay_summary(cf_bearing *b, cf_ball_model model, cf_traction traction,
+                       int integrator, double rtol, double atol, double out[2])
 {
     size_t cap = (size_t)(DURATION_AY * FS_AY) + 1, w = 0;
     double *buf = malloc(cap * CF_SAMPLE_FIELDS * sizeof *buf);
     assert_non_null(buf);
     cf_sim *s = new_sim(b);
     assert_int_equal(cf_sim_set(s, CF_SIM_BALL_MODEL, model), CF_OK);
+    assert_int_equal(cf_sim_set(s, CF_SIM_TRACTION, traction), CF_OK);
     assert_int_equal(cf_sim_set(s, CF_SIM_INTEGRATOR, integrator), CF_OK);
     assert_int_equal(cf_sim_set(s, CF_SIM_RTOL, rtol), CF_OK);
     assert_int_equal(cf_sim_set(s, CF_SIM_ATOL, atol), CF_OK);
@@ -464,20 +465,24 @@ static void ay_summary(cf_bearing *b, cf_ball_model model, int integrator, doubl
 
 /* ROS34PW2 at the default tolerances against DOPRI5 at rtol 1e-10 (atol
  * 1e-15 m, so that rtol decides) on the paper's scenario, for the orbital
- * model (the traction's stiff mode) and the spin model: what users read,
- * the rms and the peak of a_y, within 0.5 % (the issue's bar; measured:
- * 0.04 % and 0.3 % orbital, 0.2 % and 0.01 % spin). */
+ * model (the traction's stiff mode), the spin model under Coulomb's law
+ * (none) and under tanh (the stiffest): what users read, the rms and the
+ * peak of a_y, within 0.5 % (the issue's bar; measured: 0.03 % and 0.27 %
+ * orbital, 0.20 % and 0.01 % spin, 0.25 % and 0.02 % spin under tanh). */
 static void test_ros34pw2_against_reference(void **state)
 {
     (void)state;
     cf_bearing *b = paper_bearing();
-    const cf_ball_model models[] = {CF_BALL_MODEL_ORBITAL, CF_BALL_MODEL_SPIN};
-    for (int i = 0; i < 2; i++) {
+    const cf_ball_model models[] = {CF_BALL_MODEL_ORBITAL, CF_BALL_MODEL_SPIN,
+                                    CF_BALL_MODEL_SPIN};
+    const cf_traction laws[] = {CF_TRACTION_COULOMB, CF_TRACTION_COULOMB, CF_TRACTION_TANH};
+    for (int i = 0; i < 3; i++) {
         double ref[2], got[2];
-        ay_summary(b, models[i], CF_INTEGRATOR_DOPRI5, 1e-10, 1e-15, ref);
-        ay_summary(b, models[i], CF_INTEGRATOR_ROS34PW2, 1e-6, 1e-10, got);
-        print_message("ball model %d: a_y rms %.6g (reference %.6g), peak %.6g (%.6g)\n",
-                      (int)models[i], got[0], ref[0], got[1], ref[1]);
+        ay_summary(b, models[i], laws[i], CF_INTEGRATOR_DOPRI5, 1e-10, 1e-15, ref);
+        ay_summary(b, models[i], laws[i], CF_INTEGRATOR_ROS34PW2, 1e-6, 1e-10, got);
+        print_message("ball model %d, traction %d: a_y rms %.6g (reference %.6g), peak %.6g "
+                      "(%.6g)\n",
+                      (int)models[i], (int)laws[i], got[0], ref[0], got[1], ref[1]);
         assert_rel(got[0], ref[0], 0.005);
         assert_rel(got[1], ref[1], 0.005);
     }
