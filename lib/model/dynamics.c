@@ -589,6 +589,71 @@ void cfi_model_ring_rates(const cfi_model *d, const double *y, const double f[CF
         cfi_sensor_rhs(&d->sensor, mounted_accel(d, dydt), y + L->sensor, dydt + L->sensor);
 }
 
+/* A bound on what a ball's tangential acceleration can reach within the
+ * next step: the friction every race contact can give (mu Q, the
+ * largest ball's loads taken twice over, for the loads that rise as a ball
+ * rolls into the load zone or out of the recess), and gravity; m/s^2.
+ * Its neighbours' pushes act only while they touch, where the horizon is
+ * the contact floor anyway. */
+static double traction_bound(const cfi_model *d, const per_eval *e, const half_angle *h,
+                             const double *y, const double *pose)
+{
+    const cfi_state_layout *L = &d->state;
+    double most = 0.0;
+    for (int j = 0; j < d->n; j++) {
+        double v = y[L->ball_speed + j];
+        cfi_ball_contact c = contact_on(d, pose, cfi_raceway_quick(&d->recess, y[L->ball_angle + j]),
+                                        h[j], v, NULL);
+        double outer = d->balanced ? c.outer_load : c.force + e->centrifugal * v * v;
+        most = fmax(most, c.force + outer);
+    }
+    return 2.0 * d->mu * most * e->per_ball_mass + d->gravity;
+}
+
+/* The earliest a gap g (m) can close at the closing speed c (m/s, negative
+ * while it opens) under a relative acceleration of at most a: the root of
+ * a t^2 / 2 + c t = g, s (infinity if it never closes). */
+static double time_to_close(double g, double c, double a)
+{
+    if (g <= 0.0)
+        return 0.0;
+    if (a <= 0.0)
+        return c > 0.0 ? g / c : INFINITY;
+    return 2.0 * g / (c + sqrt(c * c + 2.0 * a * g));
+}
+
+/*
+ * A collision is seen when a step ends inside it (the gap's sign has
+ * changed); one that begins and ends within a step goes unseen. So a step
+ * from y may last until the earliest time any pair can touch, plus the
+ * contact floor (half the shortest contact, so that a contact begun at the
+ * horizon still lasts past it); while a pair touches, the floor alone.
+ * The closing speed is bounded by the difference of the orbital speeds
+ * (the chord closes more slowly than the arcs by cos(dphi / 2)) and its
+ * rate by twice the traction bound.
+ */
+double cfi_model_horizon(double t, const double *y, void *ctx)
+{
+    (void)t;
+    const cfi_model *d = ctx;
+    const cfi_state_layout *L = &d->state;
+    const double *speed = y + L->ball_speed;
+    double pose[CFI_POSE], earliest = INFINITY;
+    per_eval e = per_eval_of(d);
+    half_angle h[CFI_MAX_BALLS];
+    halves_of(d, y, h);
+    cfi_model_pose(d, y, pose);
+    double a = 2.0 * traction_bound(d, &e, h, y, pose);
+    for (int j = 0; j < d->n && earliest > 0.0; j++) {
+        int ahead = (j + 1) % d->n;
+        double tc = d->pairs[j].touching ? 0.0
+                                         : time_to_close(pair_gap(d, h, j),
+                                                         speed[j] - speed[ahead], a);
+        earliest = fmin(earliest, tc);
+    }
+    return earliest + d->contact_floor;
+}
+
 int cfi_model_rhs(double t, const double *y, double *dydt, void *ctx)
 {
     (void)t;

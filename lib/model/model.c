@@ -75,6 +75,21 @@ static cfi_ball_springs springs_of(const cfi_model *m)
                               (v[CF_PARAM_OUTER_GROOVE_RATIO] - 0.5) * d_w, 0.0, 0.0, m->mu};
 }
 
+/* The fastest approach two balls can have: one at rest against one at the
+ * inner race's surface speed 2 V_1; 1 m/s with the shaft at rest, where
+ * only a placement moves them. */
+#define FASTEST_APPROACH(v1) fmax(2.0 * (v1), 1.0)
+
+/* Half the contact time of eq 2.7 at the fastest approach: the shortest
+ * any collision lasts is twice this (T_c falls as dv^(-1/5)). */
+static int contact_floor_of(cfi_model *m)
+{
+    cf_impact imp = CF_IMPACT_INIT; /* mu = 1: only eq 2.9's load depends on it */
+    int rc = cf_collision_impact(m->bearing, FASTEST_APPROACH(m->rolling_speed), 0.0, 1.0, &imp);
+    m->contact_floor = 0.5 * imp.contact_time;
+    return rc;
+}
+
 int cfi_model_build(cfi_model *m, const double *opt)
 {
     const cf_bearing *b = m->bearing;
@@ -115,6 +130,8 @@ int cfi_model_build(cfi_model *m, const double *opt)
     m->housing_stiffness = opt[CF_SIM_HOUSING_STIFFNESS];
     m->housing_damping = opt[CF_SIM_HOUSING_DAMPING];
     m->sensor = cfi_sensor_of(opt, m->record_rate);
+    if ((rc = contact_floor_of(m)))
+        return rc;
     build_balls(m, opt, alpha);
     return CF_OK;
 }

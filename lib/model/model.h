@@ -67,6 +67,8 @@ typedef struct cfi_model {
     double gravity;          /* along -y, m/s^2 */
     double inner_speed;      /* U_i, the inner ring's surface speed at the contact, m/s */
     double ball_inertia;     /* (2/5) m R^2, kg m^2 */
+    double contact_floor;    /* half the shortest ball-ball contact (eq 2.7 at the
+                              * fastest approach two balls can have), s */
     cfi_pair *pairs;         /* n, owned by the caller */
     int *regions;            /* n: each ball's cf_region at the last accepted step */
     cfi_grip *grips;         /* n: each ball's race contacts at the last accepted step */
@@ -228,6 +230,11 @@ void cfi_model_ball_terms(const cfi_model *m, const double *y, const double *pos
  * reaction), and the sensor chain's, driven by what it is mounted on. */
 void cfi_model_ring_rates(const cfi_model *m, const double *y, const double f[CFI_POSE],
                           double *dydt);
+
+/* cfi_horizon of the ODE layer for the spin model (ctx a cfi_model): the
+ * longest step from y within which no ball-ball collision can begin and
+ * end, s (docs/model.md, "Integration"). */
+double cfi_model_horizon(double t, const double *y, void *ctx);
 
 /* cfi_rhs of the ODE layer: ctx is a cfi_model. Always returns 0. */
 int cfi_model_rhs(double t, const double *y, double *dydt, void *ctx);

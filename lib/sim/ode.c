@@ -271,6 +271,7 @@ int cfi_ode_init(cfi_ode *o, size_t n, int method, const cfi_ode_opts *opts)
     w.rtol = p->rtol;
     w.h_min = p->h_min;
     w.h_max = p->h_max;
+    w.horizon = p->horizon;
     w.facmin = p->facmin;
     w.facmax = p->facmax;
     w.t_tol = p->t_tol;
@@ -635,6 +636,8 @@ static int accepted_step(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double t_e
     double h = fmax(o->h_next, o->h_min);
     if (o->h_max > 0)
         h = fmin(h, o->h_max);
+    if (o->horizon && o->tab->adaptive)
+        h = fmax(fmin(h, o->horizon(t0, o->y0, ctx)), o->h_min);
     double wanted = h;
     int landing = t_end - t0 <= STRETCH * h, rejected = 0;
     if (landing)

@@ -36,7 +36,9 @@
  * just after t0, from an Euler probe y + delta f(t, y) (delta = t_tol), so
  * the state counts on the side it moves to and never fires again at once.
  * Only the signs at the ends of each step are compared: two crossings
- * inside one step go unseen; h_max bounds the step if that matters.
+ * inside one step go unseen; h_max bounds the step if that matters, and a
+ * horizon hook bounds it by what the state allows (an event function that
+ * cannot cross twice in less than that).
  *
  * Error control (DOPRI5, ROS34PW2): the scaled error of a step from y0 to
  * y1 is
@@ -115,6 +117,10 @@ typedef void (*cfi_events)(double t, const double *y, double *g, void *ctx);
 typedef int (*cfi_jac)(double t, const double *y, const double *f, cfi_jacobian *J,
                        void *ctx);
 
+/* The largest step from (t, y) the caller allows, s (> 0; infinity: no
+ * bound): the time within which no event function can cross twice. */
+typedef double (*cfi_horizon)(double t, const double *y, void *ctx);
+
 /* Settings of cfi_ode_init; start from cfi_ode_default_opts(). */
 typedef struct cfi_ode_opts {
     double h;        /* RK4: the step, > 0. DOPRI5: the first step, 0 = Hairer's
@@ -132,6 +138,7 @@ typedef struct cfi_ode_opts {
                               0 both; NULL = all both. Copied. */
     double t_tol;    /* event time tolerance, >= 0, s; 0 = 1e-12 max(1, |t|) */
     cfi_jac jacobian; /* ROS34PW2: required; the others ignore it */
+    cfi_horizon horizon; /* the adaptive methods' bound on each step; NULL = none */
     const cfi_arrow_shape *shape; /* ROS34PW2: J's shape, copied; NULL = dense */
 } cfi_ode_opts;
 
@@ -154,6 +161,7 @@ typedef struct cfi_ode {
     double rtol, h_min, h_max, facmin, facmax, t_tol;
     cfi_events events;
     cfi_jac jac;       /* ROS34PW2's Jacobian hook, else NULL */
+    cfi_horizon horizon; /* the caller's bound on each step, or NULL */
     cfi_ode_ros ros;   /* ROS34PW2's coefficients */
     cfi_arrow arrow;   /* ROS34PW2: J and its factorisation */
     /* workspace, one allocation each */

@@ -392,6 +392,49 @@ static void test_contact_time(void **state)
     cf_bearing_free(b);
 }
 
+/* The collision horizon (docs/model.md, "Integration"): with the spin
+ * model's steps allowed to grow to 0.1 s, a ball overtaking another 1.1 mm
+ * ahead at 0.3 m/s, the bearing unloaded, still has its collision seen, and
+ * lasting T_c of eq 2.7 (10 %, as above), while the steps before it grow
+ * far past the 20 us that would hold them all: it takes fewer than half the
+ * 180 steps of 20 us the 3.6 ms approach would. */
+static void test_collision_horizon(void **state)
+{
+    (void)state;
+    cf_bearing *b = paper_bearing();
+    cf_sim *s = new_sim(b);
+    double dm, dw;
+    cf_bearing_get(b, CF_PARAM_PITCH_DIAMETER, &dm);
+    cf_bearing_get(b, CF_PARAM_BALL_DIAMETER, &dw);
+    double touch = 2.0 * asin(dw / dm), apart = 0.05; /* rad: 1.15 mm of arc */
+    assert_int_equal(cf_sim_set(s, CF_SIM_BALL_MODEL, CF_BALL_MODEL_SPIN), CF_OK);
+    assert_int_equal(cf_sim_set(s, CF_SIM_MAX_STEP, 0.1), CF_OK);
+    assert_int_equal(cf_sim_set(s, CF_SIM_SHAFT_SPEED, 0.0), CF_OK);
+    /* no load: no ball presses on a race, so none is braked on its way */
+    assert_int_equal(cf_sim_set(s, CF_SIM_RADIAL_LOAD, 0.0), CF_OK);
+    assert_int_equal(cf_sim_set(s, CF_SIM_AXIAL_LOAD, 0.0), CF_OK);
+    assert_int_equal(cf_sim_place_ball(s, 2, 1.40, 0.3), CF_OK);
+    assert_int_equal(cf_sim_place_ball(s, 3, 1.40 + touch + apart, 0.0), CF_OK);
+    impact_log log = {0};
+    cf_sim_set_event_callback(s, on_impact, &log);
+    double approach = apart * dm / 2.0 / 0.3;
+    assert_int_equal(cf_sim_advance(s, 0.9 * approach), CF_OK);
+    double before = stat(s, CF_STAT_STEPS);
+    /* to 1 ms past the impact: the struck ball reaches the next one 10 mm
+     * ahead some 30 ms later */
+    assert_int_equal(cf_sim_advance(s, approach + 1e-3), CF_OK);
+    print_message("%.0f steps in the first %.2f ms; %d collision(s) of %.1f us\n", before,
+                  0.9 * approach * 1e3, log.starts, log.duration * 1e6);
+    assert_int_equal(log.starts, 1);
+    assert_int_equal(log.ends, 1);
+    cf_impact imp = CF_IMPACT_INIT;
+    assert_int_equal(cf_collision_impact(b, log.speed, 0.0, 0.1, &imp), CF_OK);
+    assert_rel(log.duration, imp.contact_time, 0.10);
+    assert_true(before < 0.5 * approach / 2e-5);
+    cf_sim_free(s);
+    cf_bearing_free(b);
+}
+
 /* ---- integrators --------------------------------------------------------- */
 
 /* The ring's position after advancing a fresh paper simulation to t; with
@@ -726,6 +769,7 @@ int main(void)
         cmocka_unit_test(test_crossings_on_time),
         cmocka_unit_test(test_bpfo_peak),
         cmocka_unit_test(test_contact_time),
+        cmocka_unit_test(test_collision_horizon),
         cmocka_unit_test(test_rk4_order),
         cmocka_unit_test(test_dopri5_tolerance),
         cmocka_unit_test(test_integrators_agree),
