@@ -52,7 +52,7 @@ static const struct meaning {
     {"slip_speed", "the slip at which traction reaches 76 % of mu Q"},
     {"integrator", "0 rk4 (fixed step), 1 dopri5, 2 ros34pw2 (adaptive): --integrator"},
     {"step", "the RK4 step, and the adaptive methods' first trial step"},
-    {"max_step", "the adaptive methods' largest step (0: automatic, 20 us, or 0.1 ms with spin)"},
+    {"max_step", "the adaptive methods' largest step (spin: the collision horizon bounds it too)"},
     {"rtol", "the adaptive methods' relative tolerance"},
     {"atol", "the adaptive methods' absolute tolerance on the ring's displacement"},
     {"locate_events", "1: contacts and crossings located inside a step; 0: not"},

@@ -57,11 +57,9 @@ typedef enum cf_sim_option {
     CF_SIM_INTEGRATOR = 7,    /**< a cf_integrator value */
     CF_SIM_STEP = 8,          /**< RK4 step, and the first trial step of the adaptive
                                    methods (DOPRI5, ROS34PW2), s */
-    CF_SIM_MAX_STEP = 9,      /**< largest step of the adaptive methods, s; 0 (the
-                                   default since 1.2): automatic, 2e-5 s under the
-                                   orbital and paper ball models (1.1's bound) and
-                                   1e-4 s under CF_BALL_MODEL_SPIN, whose steps the
-                                   collision horizon also bounds, so that a larger
+    CF_SIM_MAX_STEP = 9,      /**< largest step of the adaptive methods, s. Under
+                                   CF_BALL_MODEL_SPIN the collision horizon also
+                                   bounds each step (since 1.2), so that a larger
                                    max_step misses no collision */
     CF_SIM_RTOL = 10,         /**< the adaptive methods' relative tolerance */
     CF_SIM_ATOL = 11,         /**< the adaptive methods' absolute tolerance on ring

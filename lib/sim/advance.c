@@ -41,24 +41,6 @@ static int method_of(double integrator)
     return integrator == CF_INTEGRATOR_ROS34PW2 ? CFI_ODE_ROS34PW2 : CFI_ODE_DOPRI5;
 }
 
-/* max_step 0 (the default) asks for the automatic bound: the orbital and
- * paper models keep 1.1's 20 us, half a ball-ball contact at the paper's
- * speed, so that no collision can begin and end inside a step (and their
- * numbers stay 1.1's); the spin model's steps are bounded by the collision
- * horizon instead, and by 0.1 ms, a fifth of a period of the ring on its
- * contacts (1.9 kHz on the paper's bearing): DOPRI5's stability limit for
- * that mode is near 0.27 ms, and steps held there leave the ring ringing at
- * the tolerance's level (0.2 m/s^2 of a_y at rest with 1 ms steps, none
- * with 0.1 ms). */
-#define MAX_STEP_HELD 2e-5
-#define MAX_STEP_HORIZON 1e-4
-
-static double max_step_of(const cf_sim *s)
-{
-    double set = s->opt[CF_SIM_MAX_STEP];
-    return set > 0.0 ? set : s->model.state.spins ? MAX_STEP_HORIZON : MAX_STEP_HELD;
-}
-
 static int build_integrator(cf_sim *s)
 {
     int method = method_of(s->opt[CF_SIM_INTEGRATOR]), rk4 = method == CFI_ODE_RK4;
@@ -67,7 +49,7 @@ static int build_integrator(cf_sim *s)
     cfi_ode_opts o = cfi_ode_default_opts();
     o.h = s->opt[CF_SIM_STEP];
     o.rtol = s->opt[CF_SIM_RTOL];
-    o.h_max = rk4 ? 0.0 : max_step_of(s);
+    o.h_max = rk4 ? 0.0 : s->opt[CF_SIM_MAX_STEP];
     /* the spin model's balls say how long a step can be without a
      * collision inside it (the orbital and paper models keep 1.1's steps) */
     o.horizon = s->model.state.spins ? cfi_model_horizon : NULL;

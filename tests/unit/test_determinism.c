@@ -31,11 +31,9 @@
 /* 1.2: the groove-centre contact model, the new default. The fixed-angle
  * model keeps 1.1's numbers: the pin above is unchanged. */
 #define PINNED_GROOVE UINT64_C(0x97d70d1ae96942a7)
-/* 1.2: the spin ball model (ball_model = spin, Coulomb's traction), the new
- * default, under the automatic max_step (0.1 ms and the collision horizon;
- * its pin at 1.2's fixed 20 us was 0x0c417c50af0322db). The orbital model
- * keeps its numbers: the pins above are unchanged. */
-#define PINNED_SPIN UINT64_C(0xf6ddeda59f36c26c)
+/* 1.2: the spin ball model (ball_model = spin, Coulomb's traction). The
+ * orbital model keeps its numbers: the pins above are unchanged. */
+#define PINNED_SPIN UINT64_C(0x0c417c50af0322db)
 
 #if defined(__x86_64__) && defined(__SSE2_MATH__) && !defined(__FMA__) && \
     !defined(__FAST_MATH__) && defined(__GLIBC__)
