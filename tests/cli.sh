@@ -1041,11 +1041,13 @@ gaps_ok() {
 }
 check "each ball's gap is the chord to the ball ahead less a diameter" gaps_ok
 # The spin is the speed over the rolling radius: R on the groove, less on the
-# recess edges, so speed / spin <= R, and = R for most balls (1e-12: rounding).
+# recess edges, so speed / spin <= R, and = R for most balls. 1e-5: the spin
+# model's balls roll on the outer race up to the slip a sticking contact
+# keeps, 1e-6 (1 + surface speeds) m/s, some 8e-6 m/s of 1.7 m/s.
 spins_ok() {
     data "$csv/balls14.csv" | awk -F, -v r="$(calc "$dw / 2")" -v n=14 'NR > 1 {
         for (j = 0; j < n; j++) { rho = $(2 + n + j) / $(2 + 2 * n + j)
-            if (rho > r * (1 + 1e-12)) bad = 1; if (rho > r * (1 - 1e-12)) on++; else off++ } }
+            if (rho > r * (1 + 1e-5)) bad = 1; if (rho > r * (1 - 1e-5)) on++; else off++ } }
         END { exit bad || on <= off || off == 0 }'
 }
 check "spin = speed / rolling radius: R on the groove, less on the recess" spins_ok
