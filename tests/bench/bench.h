@@ -45,6 +45,8 @@ typedef struct bench_run {
     double step;       /* RK4 step, s */
     double rtol;       /* DOPRI5 rtol; atol is set to rtol * 1e-4 m, the defaults' ratio */
     int events_off;    /* 1: locate_events = 0 */
+    int orbital;       /* 1: ball_model = orbital (whose runs converge to the last
+                          digits, for the figures of the integrators' accuracy) */
 } bench_run;
 
 /* A simulation of bearing b (the paper's when NULL) with the settings of r;
@@ -54,6 +56,15 @@ cf_sim *bench_sim(const cf_bearing *b, const bench_run *r);
 /* A counter of cf_sim_stat (NaN on failure, which cannot happen for a
  * valid handle). */
 double bench_stat(const cf_sim *s, cf_stat which);
+
+/* Advance s (which it frees) to t_end: the ring's displacement then into
+ * xyz, the evaluations and the steps spent (steps may be NULL) and the
+ * wall time of the advance. CF_OK or why not; CF_ENOMEM for s NULL. */
+int bench_ring_at(cf_sim *s, double t_end, double xyz[3], double *rhs, double *steps,
+                  double *wall);
+
+/* The distance between two displacements, m. */
+double bench_distance3(const double a[3], const double b[3]);
 
 /* rc unchanged; prints what failed when rc is not CF_OK. */
 int bench_check(int rc, const char *what);

@@ -73,6 +73,8 @@ static int apply_run(cf_sim *s, const bench_run *r)
         rc = cf_sim_set(s, CF_SIM_ATOL, 1e-4 * r->rtol);
     if (rc == CF_OK && r->events_off)
         rc = cf_sim_set(s, CF_SIM_LOCATE_EVENTS, 0.0);
+    if (rc == CF_OK && r->orbital)
+        rc = cf_sim_set(s, CF_SIM_BALL_MODEL, CF_BALL_MODEL_ORBITAL);
     return rc;
 }
 
@@ -97,6 +99,31 @@ double bench_stat(const cf_sim *s, cf_stat which)
 {
     double v;
     return cf_sim_stat(s, which, &v) == CF_OK ? v : NAN;
+}
+
+int bench_ring_at(cf_sim *s, double t_end, double xyz[3], double *rhs, double *steps,
+                  double *wall)
+{
+    if (!s)
+        return CF_ENOMEM;
+    double t0 = bench_now(), ring[9] = {0};
+    int rc = cf_sim_advance(s, t_end);
+    *wall = bench_now() - t0;
+    if (rc == CF_OK)
+        rc = cf_sim_ring(s, ring);
+    for (int i = 0; i < 3; i++)
+        xyz[i] = ring[i];
+    *rhs = bench_stat(s, CF_STAT_RHS_EVALS);
+    if (steps)
+        *steps = bench_stat(s, CF_STAT_STEPS);
+    cf_sim_free(s);
+    return rc;
+}
+
+double bench_distance3(const double a[3], const double b[3])
+{
+    return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 extern char **environ;

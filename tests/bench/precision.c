@@ -2,7 +2,9 @@
  * precision.c - work against accuracy: the ring's displacement at the end
  * of 50 ms of the paper's scenario, for RK4 at several steps and DOPRI5 at
  * several tolerances, against a DOPRI5 reference at rtol 1e-12; and, at
- * equal accuracy, how much more work RK4 needs.
+ * equal accuracy, how much more work RK4 needs. The orbital ball model, as
+ * the integrators' tests use: the spin model's stick-slip switches stop its
+ * convergence near 1e-5 of the displacement (docs/model.md).
  *
  * Work is counted in right-hand-side evaluations (exact, the runs being
  * deterministic) and in wall time (median of the repeats). Events are
@@ -35,25 +37,7 @@ typedef struct point {
 /* Ring displacement at SPAN_S and the evaluations spent; CF_OK or why not. */
 static int run_once(const bench_run *r, double xyz[3], double *rhs, double *wall)
 {
-    cf_sim *s = bench_sim(NULL, r);
-    if (!s)
-        return CF_ENOMEM;
-    double t0 = bench_now(), ring[9];
-    int rc = cf_sim_advance(s, SPAN_S);
-    *wall = bench_now() - t0;
-    if (rc == CF_OK)
-        rc = cf_sim_ring(s, ring);
-    for (int i = 0; i < 3; i++)
-        xyz[i] = ring[i];
-    *rhs = bench_stat(s, CF_STAT_RHS_EVALS);
-    cf_sim_free(s);
-    return rc;
-}
-
-static double distance(const double a[3], const double b[3])
-{
-    return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                (a[2] - b[2]) * (a[2] - b[2]));
+    return bench_ring_at(bench_sim(NULL, r), SPAN_S, xyz, rhs, NULL, wall);
 }
 
 /* A run that fails (RK4 past its stability limit) has a NaN error. */
@@ -64,7 +48,7 @@ static point measure(const bench_run *r, const double ref[3], int repeats)
     for (int k = 0; k < repeats; k++)
         if (run_once(r, xyz, &p.rhs, &v[k]) != CF_OK)
             return p;
-    p.error = distance(xyz, ref);
+    p.error = bench_distance3(xyz, ref);
     p.wall = bench_summarise(v, repeats);
     return p;
 }
@@ -94,7 +78,7 @@ static void print_point(const char *method, double setting, const point *p)
 
 static int reference(double ref[3], double *ref_error)
 {
-    bench_run r = {0};
+    bench_run r = {.orbital = 1};
     double check[3], rhs, wall;
     r.integrator = CF_INTEGRATOR_DOPRI5;
     r.rtol = REF_RTOL;
@@ -102,7 +86,7 @@ static int reference(double ref[3], double *ref_error)
     r.rtol = 10.0 * REF_RTOL;
     if (rc == CF_OK)
         rc = run_once(&r, check, &rhs, &wall);
-    *ref_error = distance(ref, check);
+    *ref_error = bench_distance3(ref, check);
     return bench_check(rc, "reference of the precision figure");
 }
 
@@ -147,14 +131,14 @@ int bench_precision(const bench_opts *o)
     printf("%-7s %-10s %12s %12s  %s\n", "method", "step/rtol", "error m", "RHS evals",
            "wall s, median [min-max]");
     for (size_t i = 0; i < RK4_POINTS; i++) {
-        bench_run r = {0};
+        bench_run r = {.orbital = 1};
         r.integrator = CF_INTEGRATOR_RK4;
         r.step = rk4_steps[i];
         rk4[i] = measure(&r, ref, o->repeats);
         print_point("rk4", rk4_steps[i], &rk4[i]);
     }
     for (size_t i = 0; i < DOPRI5_POINTS; i++) {
-        bench_run r = {0};
+        bench_run r = {.orbital = 1};
         r.integrator = CF_INTEGRATOR_DOPRI5;
         r.rtol = dopri5_rtols[i];
         dp[i] = measure(&r, ref, o->repeats);

@@ -111,26 +111,7 @@ typedef struct wp_point {
 static int displacement(const stiff_run *r, double xyz[3], double *rhs, double *steps,
                         double *wall)
 {
-    cf_sim *s = make(r);
-    if (!s)
-        return CF_ENOMEM;
-    double t0 = bench_now(), ring[9] = {0};
-    int rc = cf_sim_advance(s, WP_SPAN_S);
-    *wall = bench_now() - t0;
-    if (rc == CF_OK)
-        rc = cf_sim_ring(s, ring);
-    for (int i = 0; i < 3; i++)
-        xyz[i] = ring[i];
-    *rhs = bench_stat(s, CF_STAT_RHS_EVALS);
-    *steps = bench_stat(s, CF_STAT_STEPS);
-    cf_sim_free(s);
-    return rc;
-}
-
-static double distance(const double a[3], const double b[3])
-{
-    return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                (a[2] - b[2]) * (a[2] - b[2]));
+    return bench_ring_at(make(r), WP_SPAN_S, xyz, rhs, steps, wall);
 }
 
 static wp_point wp_measure(const stiff_run *r, const double ref[3], int repeats)
@@ -140,7 +121,7 @@ static wp_point wp_measure(const stiff_run *r, const double ref[3], int repeats)
     for (int k = 0; k < repeats; k++)
         if (displacement(r, xyz, &p.rhs, &p.steps, &v[k]) != CF_OK)
             return p;
-    p.error = distance(xyz, ref);
+    p.error = bench_distance3(xyz, ref);
     p.wall = bench_summarise(v, repeats);
     return p;
 }
@@ -185,7 +166,7 @@ static int work_precision(FILE *csv, size_t law, int repeats)
            "(against rtol %.0e) %.1e m\n",
            law, laws[law].name, WP_REF_RTOL,
            sqrt(ref[0] * ref[0] + ref[1] * ref[1] + ref[2] * ref[2]), 10.0 * WP_REF_RTOL,
-           distance(ref, check));
+           bench_distance3(ref, check));
     printf("%-8s %-9s %12s %10s %10s  %s\n", "method", "step/rtol", "error m", "steps",
            "RHS evals", "wall s, median [min-max]");
     wp_method(csv, law, CF_INTEGRATOR_RK4, rk4_steps, COUNT(rk4_steps), ref, repeats);

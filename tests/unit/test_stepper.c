@@ -361,6 +361,26 @@ static int on_impact(const cf_event *e, void *user)
     return 0;
 }
 
+/* The centre angle between two balls in contact, rad. */
+static double touch_angle(const cf_bearing *b)
+{
+    double dm, dw;
+    cf_bearing_get(b, CF_PARAM_PITCH_DIAMETER, &dm);
+    cf_bearing_get(b, CF_PARAM_BALL_DIAMETER, &dw);
+    return 2.0 * asin(dw / dm);
+}
+
+/* One collision logged, begun and ended, lasting T_c of eq 2.7 at its
+ * impact speed within 10 %, the issue's bound. */
+static void assert_one_impact(const cf_bearing *b, const impact_log *log)
+{
+    assert_int_equal(log->starts, 1);
+    assert_int_equal(log->ends, 1);
+    cf_impact imp = CF_IMPACT_INIT;
+    assert_int_equal(cf_collision_impact(b, log->speed, 0.0, 0.1, &imp), CF_OK);
+    assert_rel(log->duration, imp.contact_time, 0.10);
+}
+
 /* Two balls in the unloaded zone, one overtaking the other at 0.3 m/s:
  * their contact lasts T_c of eq 2.7 at the impact speed recorded. 10 %: the
  * issue's bound; the balls' centrifugal traction (mu m v^2 / r_m, about
@@ -371,21 +391,13 @@ static void test_contact_time(void **state)
     (void)state;
     cf_bearing *b = paper_bearing();
     cf_sim *s = new_sim(b);
-    double dm, dw;
-    cf_bearing_get(b, CF_PARAM_PITCH_DIAMETER, &dm);
-    cf_bearing_get(b, CF_PARAM_BALL_DIAMETER, &dw);
-    double touch = 2.0 * asin(dw / dm); /* centre angle at contact */
     assert_int_equal(cf_sim_set(s, CF_SIM_SHAFT_SPEED, 0.0), CF_OK);
     assert_int_equal(cf_sim_place_ball(s, 2, 1.40, 0.3), CF_OK);
-    assert_int_equal(cf_sim_place_ball(s, 3, 1.40 + touch + 1e-4, 0.0), CF_OK);
+    assert_int_equal(cf_sim_place_ball(s, 3, 1.40 + touch_angle(b) + 1e-4, 0.0), CF_OK);
     impact_log log = {0};
     cf_sim_set_event_callback(s, on_impact, &log);
     assert_int_equal(cf_sim_advance(s, 0.002), CF_OK);
-    assert_int_equal(log.starts, 1);
-    assert_int_equal(log.ends, 1);
-    cf_impact imp = CF_IMPACT_INIT;
-    assert_int_equal(cf_collision_impact(b, log.speed, 0.0, 0.1, &imp), CF_OK);
-    assert_rel(log.duration, imp.contact_time, 0.10);
+    assert_one_impact(b, &log);
     assert_rel(log.speed, 0.3, 0.01); /* barely braked on its way */
     assert_true(stat(s, CF_STAT_COLLISIONS) == 1.0);
     cf_sim_free(s);
@@ -403,10 +415,8 @@ static void test_collision_horizon(void **state)
     (void)state;
     cf_bearing *b = paper_bearing();
     cf_sim *s = new_sim(b);
-    double dm, dw;
+    double dm, apart = 0.05; /* rad: 1.15 mm of arc */
     cf_bearing_get(b, CF_PARAM_PITCH_DIAMETER, &dm);
-    cf_bearing_get(b, CF_PARAM_BALL_DIAMETER, &dw);
-    double touch = 2.0 * asin(dw / dm), apart = 0.05; /* rad: 1.15 mm of arc */
     assert_int_equal(cf_sim_set(s, CF_SIM_BALL_MODEL, CF_BALL_MODEL_SPIN), CF_OK);
     assert_int_equal(cf_sim_set(s, CF_SIM_MAX_STEP, 0.1), CF_OK);
     assert_int_equal(cf_sim_set(s, CF_SIM_SHAFT_SPEED, 0.0), CF_OK);
@@ -414,7 +424,7 @@ static void test_collision_horizon(void **state)
     assert_int_equal(cf_sim_set(s, CF_SIM_RADIAL_LOAD, 0.0), CF_OK);
     assert_int_equal(cf_sim_set(s, CF_SIM_AXIAL_LOAD, 0.0), CF_OK);
     assert_int_equal(cf_sim_place_ball(s, 2, 1.40, 0.3), CF_OK);
-    assert_int_equal(cf_sim_place_ball(s, 3, 1.40 + touch + apart, 0.0), CF_OK);
+    assert_int_equal(cf_sim_place_ball(s, 3, 1.40 + touch_angle(b) + apart, 0.0), CF_OK);
     impact_log log = {0};
     cf_sim_set_event_callback(s, on_impact, &log);
     double approach = apart * dm / 2.0 / 0.3;
@@ -425,11 +435,7 @@ static void test_collision_horizon(void **state)
     assert_int_equal(cf_sim_advance(s, approach + 1e-3), CF_OK);
     print_message("%.0f steps in the first %.2f ms; %d collision(s) of %.1f us\n", before,
                   0.9 * approach * 1e3, log.starts, log.duration * 1e6);
-    assert_int_equal(log.starts, 1);
-    assert_int_equal(log.ends, 1);
-    cf_impact imp = CF_IMPACT_INIT;
-    assert_int_equal(cf_collision_impact(b, log.speed, 0.0, 0.1, &imp), CF_OK);
-    assert_rel(log.duration, imp.contact_time, 0.10);
+    assert_one_impact(b, &log);
     assert_true(before < 0.5 * approach / 2e-5);
     cf_sim_free(s);
     cf_bearing_free(b);
