@@ -164,12 +164,18 @@ cfi_ball_contact cfi_ball_contact_at(const cfi_model *d, const double *pose, dou
     return cfi_ball_contact_held(d, pose, phi, NULL);
 }
 
+/* The raceway under ball j at phi, in the region the model holds it in. */
+static cfi_raceway raceway_of(const cfi_model *d, int j, double phi)
+{
+    return cfi_raceway_quick(&d->recess, phi, (cf_region)d->regions[j]);
+}
+
 cfi_ball_contact cfi_model_ball_contact(const cfi_model *d, const double *y, int j)
 {
     double pose[CFI_POSE], phi = y[d->state.ball_angle + j];
     cfi_model_pose(d, y, pose);
-    return contact_on(d, pose, cfi_raceway_at(&d->recess, phi), half_of(phi),
-                      y[d->state.ball_speed + j], NULL);
+    return contact_on(d, pose, raceway_of(d, j, phi), half_of(phi), y[d->state.ball_speed + j],
+                      NULL);
 }
 
 /* The chord between the centres, 2 r_m sin(dphi / 2), less a diameter. */
@@ -343,7 +349,7 @@ static void add_pair_forces(const cfi_model *d, const per_eval *e, const half_an
             twist[ahead] += t;
         }
         cfi_ball_contact c =
-            contact_on(d, pose, cfi_raceway_quick(&d->recess, phi[j]), h[j], speed[j], NULL);
+            contact_on(d, pose, raceway_of(d, j, phi[j]), h[j], speed[j], NULL);
         push_ring(d, h[j], c.line.normal, collision_load(d, &d->pairs[j], force), f);
     }
 }
@@ -351,9 +357,10 @@ static void add_pair_forces(const cfi_model *d, const per_eval *e, const half_an
 /* The paper's ball model: a ball touching no other is carried at the
  * rolling speed of where it stands, its speed following it there; its
  * angle's and its speed's rates into rate. */
-static void carry_ball(const cfi_model *d, const per_eval *e, double phi, double rate[2])
+static void carry_ball(const cfi_model *d, const per_eval *e, int j, double phi,
+                       double rate[2])
 {
-    double slope, v = cfi_rolling_speed_at(d, phi, &slope);
+    double slope, v = cfi_rolling_speed_at(d, j, phi, &slope);
     rate[0] = v * e->per_pitch;
     rate[1] = slope * rate[0];
 }
@@ -366,7 +373,7 @@ static void carry_free_balls(const cfi_model *d, const per_eval *e, const double
         if (cfi_ball_touching(d, j))
             continue;
         double rate[2];
-        carry_ball(d, e, y[L->ball_angle + j], rate);
+        carry_ball(d, e, j, y[L->ball_angle + j], rate);
         dydt[L->ball_angle + j] = rate[0];
         dydt[L->ball_speed + j] = rate[1];
     }
@@ -390,12 +397,12 @@ static contact_reading reading_of(const cfi_model *d, const per_eval *e,
  * traction toward its rolling speed, its neighbours left out: its
  * acceleration (m/s^2), its load added to the ring's forces f, its
  * contact's reading into *read unless NULL. */
-static CFI_INLINE double orbital_ball(const cfi_model *d, const per_eval *e, half_angle h,
-                                      double phi, double speed, const double *pose,
-                                      double f[CFI_POSE], contact_reading *read)
+static CFI_INLINE double orbital_ball(const cfi_model *d, const per_eval *e, int j,
+                                      half_angle h, double phi, double speed,
+                                      const double *pose, double f[CFI_POSE],
+                                      contact_reading *read)
 {
-    cfi_ball_contact c =
-        contact_on(d, pose, cfi_raceway_quick(&d->recess, phi), h, speed, NULL);
+    cfi_ball_contact c = contact_on(d, pose, raceway_of(d, j, phi), h, speed, NULL);
     if (read)
         *read = reading_of(d, e, &c, speed);
     double lift = 0.0, pull = 0.0;
@@ -421,7 +428,7 @@ static void orbital_balls(const cfi_model *d, const per_eval *e, const half_angl
     const double *phi = y + L->ball_angle, *speed = y + L->ball_speed;
     double *accel = dydt + L->ball_speed;
     for (int j = 0; j < d->n; j++) {
-        accel[j] = orbital_ball(d, e, h[j], phi[j], speed[j], pose, f, read ? &read[j] : NULL);
+        accel[j] = orbital_ball(d, e, j, h[j], phi[j], speed[j], pose, f, read ? &read[j] : NULL);
         dydt[L->ball_angle + j] = speed[j] * e->per_pitch;
     }
     add_pair_forces(d, e, h, y, pose, accel, NULL, NULL, f);
@@ -462,7 +469,8 @@ static cfi_spin_ball spin_ball_of(const cfi_model *d, const per_eval *e,
     b.drift[0] = 0.0;
     b.drift[1] = c->raceway.region == CF_REGION_CONVENTIONAL
                      ? 0.0
-                     : -cfi_rolling_radius_slope(&d->recess, phi) * v * e->per_pitch * w;
+                     : -cfi_rolling_radius_slope(&d->recess, phi, c->raceway.region) * v *
+                           e->per_pitch * w;
     b.push = d->ball_mass * push + pull;
     b.twist = twist;
     return b;
@@ -482,16 +490,16 @@ static double ring_pull(const cfi_model *d, const per_eval *e, const cfi_ball_co
     return -c->force * lean * e->per_pitch;
 }
 
-/* One ball's traction problem of the spin model at angle phi, speed v and
+/* Ball j's traction problem of the spin model at angle phi, speed v and
  * spin w, its neighbours' pushes (m/s^2) and torques (N m) given; its load
  * added to the ring's forces f, its contact's reading into *read unless
  * NULL. */
-static CFI_INLINE cfi_spin_ball spin_problem(const cfi_model *d, const per_eval *e,
+static CFI_INLINE cfi_spin_ball spin_problem(const cfi_model *d, const per_eval *e, int j,
                                              half_angle h, double phi, double v, double w,
                                              double push, double twist, const double *pose,
                                              double f[CFI_POSE], contact_reading *read)
 {
-    cfi_ball_contact c = contact_on(d, pose, cfi_raceway_quick(&d->recess, phi), h, v, NULL);
+    cfi_ball_contact c = contact_on(d, pose, raceway_of(d, j, phi), h, v, NULL);
     if (read)
         *read = reading_of(d, e, &c, v);
     push_ring(d, h, c.line.normal, c.force, f);
@@ -515,7 +523,7 @@ static void spin_problems(const cfi_model *d, const per_eval *e, const half_angl
     memset(twist, 0, (size_t)d->n * sizeof *twist);
     add_pair_forces(d, e, h, y, pose, push, normal, twist, f);
     for (int j = 0; j < d->n; j++)
-        b[j] = spin_problem(d, e, h[j], phi[j], speed[j], w[j], push[j], twist[j], pose, f,
+        b[j] = spin_problem(d, e, j, h[j], phi[j], speed[j], w[j], push[j], twist[j], pose, f,
                             read ? &read[j] : NULL);
 }
 
@@ -592,16 +600,16 @@ void cfi_model_ball_terms(const cfi_model *d, const double *y, const double *pos
     if (L->spins) {
         contact_reading read;
         cfi_spin_ball b =
-            spin_problem(d, &e, h, phi, v, y[L->ball_spin + j], 0.0, 0.0, pose, f, &read);
+            spin_problem(d, &e, j, h, phi, v, y[L->ball_spin + j], 0.0, 0.0, pose, f, &read);
         cfi_grip g = d->stick_slip ? d->grips[j] : (cfi_grip){0, 0};
         cfi_spin_motion m = cfi_spin_motion_of(d, &b, g);
         rates[1] = m.accel;
         rates[2] = m.spin_accel;
         return;
     }
-    rates[1] = orbital_ball(d, &e, h, phi, v, pose, f, NULL);
+    rates[1] = orbital_ball(d, &e, j, h, phi, v, pose, f, NULL);
     if (d->ball_model == CF_BALL_MODEL_PAPER && !cfi_ball_touching(d, j))
-        carry_ball(d, &e, phi, rates);
+        carry_ball(d, &e, j, phi, rates);
 }
 
 void cfi_model_ring_rates(const cfi_model *d, const double *y, const double f[CFI_POSE],
@@ -687,7 +695,7 @@ static void readings_at(const cfi_model *d, const half_angle *h, const double *y
     per_eval e = per_eval_of(d);
     for (int j = 0; j < d->n; j++) {
         cfi_ball_contact c =
-            contact_on(d, pose, cfi_raceway_quick(&d->recess, phi[j]), h[j], speed[j], NULL);
+            contact_on(d, pose, raceway_of(d, j, phi[j]), h[j], speed[j], NULL);
         read[j] = reading_of(d, &e, &c, speed[j]);
     }
 }
@@ -807,10 +815,15 @@ static int settle_pair(cfi_model *d, const double *y, const spin_state *st, int 
  * need, so the check goes round until nothing moves (a few passes). */
 #define SETTLE_PASSES 6
 
-/* Each ball whose contact has just begun to stick gets the impulse that
- * takes what is left of its slip (spin.h): the state at the located root
- * lies a root's tolerance past it, and the slip left there would
- * otherwise stay, sticking holding its rate at 0. */
+/* Each ball whose contact has just begun to stick, or carries more slip
+ * than a sticking contact may, gets the impulse that takes what is left of
+ * its slip (spin.h): the state at the located root lies a root's tolerance
+ * past it, and the integrator holds the sticking constraint (a slip's rate
+ * of 0) only to its tolerance, more loosely where a step passes a kink of
+ * the rolling radius's slope; the slip left would otherwise stay. The
+ * impulse is the projection onto the constraint in the balls' kinetic
+ * metric (the Delassus matrix), the least change of their motion that
+ * restores it. */
 static int stick_exactly(const cfi_model *d, double *y, const spin_state *st,
                          const cfi_grip *was)
 {
@@ -837,7 +850,7 @@ static int grips_hold(const cfi_model *d, const double *y, const double *g, int 
     const cfi_state_layout *L = &d->state;
     cfi_grip grip = d->grips[j];
     double v = y[L->ball_speed + j], w = y[L->ball_spin + j], slip[2], surface;
-    double rho = cfi_raceway_quick(&d->recess, y[L->ball_angle + j]).rolling_radius;
+    double rho = raceway_of(d, j, y[L->ball_angle + j]).rolling_radius;
     race_slips(d, rho, v, w, slip, &surface);
     for (int k = 0; k < CFI_RACE_CONTACTS; k++) {
         double margin = g[cfi_spin_event_index(d->n, j, CFI_SLOT_INNER + k)];
@@ -875,7 +888,7 @@ static int all_hold(const cfi_model *d, const double *y, const double *g)
 }
 
 int cfi_model_settle_spins(cfi_model *d, double *y, const cfi_root *roots, size_t n_roots,
-                           const double *g)
+                           const unsigned char *crossed, const double *g)
 {
     if (g && n_roots == 0 && all_hold(d, y, g))
         return 0;
@@ -896,7 +909,8 @@ int cfi_model_settle_spins(cfi_model *d, double *y, const cfi_root *roots, size_
             for (int k = 0; k < CFI_SPIN_SLOTS; k++)
                 fired[k] = pass == 0 && cfi_root_direction(roots, n_roots,
                                                            cfi_spin_event_index(d->n, j, k));
-            moved |= cfi_spin_settle(d, &st.b[j], &d->grips[j], fired, &st.motion[j]);
+            moved |= cfi_spin_settle(d, &st.b[j], &d->grips[j], fired, crossed ? crossed[j] : 1,
+                                     &st.motion[j]);
             moved |= settle_pair(d, y, &st, j, fired[CFI_SLOT_PAIR]);
         }
         changed |= moved;
@@ -911,13 +925,13 @@ int cfi_ball_touching(const cfi_model *d, int j)
     return d->pairs[j].touching || d->pairs[(j + d->n - 1) % d->n].touching;
 }
 
-double cfi_rolling_speed_at(const cfi_model *d, double phi, double *slope)
+double cfi_rolling_speed_at(const cfi_model *d, int j, double phi, double *slope)
 {
-    cfi_raceway r = cfi_raceway_quick(&d->recess, phi);
+    cfi_raceway r = raceway_of(d, j, phi);
     double per_r = d->rolling_speed / d->ball_r;
     *slope = r.region == CF_REGION_CONVENTIONAL
                  ? 0.0
-                 : per_r * cfi_rolling_radius_slope(&d->recess, phi);
+                 : per_r * cfi_rolling_radius_slope(&d->recess, phi, r.region);
     return per_r * r.rolling_radius;
 }
 

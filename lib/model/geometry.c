@@ -438,17 +438,27 @@ cfi_recess cfi_recess_layout(const cf_bearing *b)
     return layout(b, b->v[CF_PARAM_DAMAGE_WIDTH]);
 }
 
+static cfi_raceway raceway_in(const cfi_recess *g, double d, cf_region region)
+{
+    cfi_raceway r = cfi_groove_raceway(g);
+    r.region = region;
+    if (region == CF_REGION_CONVENTIONAL && !within_reach(g, d))
+        return r;
+    r.offset = edge_offset_in(g, region, d);
+    r.sink = sink_in(g, region, d, r.offset);
+    r.rolling_radius = rolling_radius_of(g->ball_r, r.offset);
+    return r;
+}
+
 cfi_raceway cfi_raceway_at(const cfi_recess *g, double phi)
 {
     double d = from_centre(g, phi);
-    cfi_raceway r = cfi_groove_raceway(g);
-    r.region = region_at(g, d);
-    if (r.region == CF_REGION_CONVENTIONAL && !within_reach(g, d))
-        return r;
-    r.offset = edge_offset_in(g, r.region, d);
-    r.sink = sink_in(g, r.region, d, r.offset);
-    r.rolling_radius = rolling_radius_of(g->ball_r, r.offset);
-    return r;
+    return raceway_in(g, d, region_at(g, d));
+}
+
+cfi_raceway cfi_raceway_in(const cfi_recess *g, double phi, cf_region region)
+{
+    return raceway_in(g, from_centre(g, phi), region);
 }
 
 /* The interval [lo, hi) of d that region r spans, on d's side of the
@@ -465,21 +475,30 @@ static void region_span(const cfi_recess *g, cf_region r, double d, double *lo, 
     *hi = g->off[k + 1];
 }
 
-/* A central difference of the edge offset inside the ball's own region:
- * the offset is linear on the ramps and smooth on each outline between its
- * kinks, and the region boundaries are where its slope jumps, so the
- * stencil is moved off them rather than let straddle one. Its step, 1e-7
- * rad (some 3 nm on the contact circle), puts the truncation error of a
- * smooth outline near 1e-14 of its slope and the rounding near 1e-9. */
-double cfi_rolling_radius_slope(const cfi_recess *g, double phi)
+/* Where a stencil of half width h about d is centred so that it does not
+ * straddle an end of [lo, hi): moved inside where d lies within, outside
+ * where the region's formula is read past an end. */
+static double stencil_centre(double d, double lo, double hi, double h)
+{
+    if (d >= lo && d < hi)
+        return fmin(fmax(d, lo + h), hi - h);
+    return d < lo ? fmin(d, lo - h) : fmax(d, hi + h);
+}
+
+/* A central difference of the edge offset of region r: the offset is
+ * linear on the ramps and smooth on each outline between its kinks, and
+ * the region boundaries are where its slope jumps (where the outline is
+ * read at a point, its tips), so the stencil is kept to one side of them
+ * rather than let straddle one. Its step, 1e-7 rad (some 3 nm on the
+ * contact circle), puts the truncation error of a smooth outline near
+ * 1e-14 of its slope and the rounding near 1e-9. */
+double cfi_rolling_radius_slope(const cfi_recess *g, double phi, cf_region r)
 {
     double d = from_centre(g, phi), lo, hi;
-    cf_region r = region_at(g, d);
     if (r == CF_REGION_CONVENTIONAL && !within_reach(g, d))
         return 0.0;
     region_span(g, r, d, &lo, &hi);
-    double h = fmin(1e-7, 0.25 * (hi - lo));
-    double c = fmin(fmax(d, lo + h), hi - h);
+    double h = fmin(1e-7, 0.25 * (hi - lo)), c = stencil_centre(d, lo, hi, h);
     double slope = (edge_offset_in(g, r, c + h) - edge_offset_in(g, r, c - h)) / (2.0 * h);
     double e = edge_offset_in(g, r, d), rho = rolling_radius_of(g->ball_r, e);
     return rho > 0.0 ? -e * slope / rho : 0.0; /* d sqrt(R^2 - e^2) = -e de / rho */

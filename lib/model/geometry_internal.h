@@ -62,9 +62,16 @@ void cfi_recess_set_window(cfi_recess *g, double a);
 /* Everything the geometry knows of the raceway under a ball at phi (rad). */
 cfi_raceway cfi_raceway_at(const cfi_recess *g, double phi);
 
-/* d Delta r' / d phi, the rate at which the rolling radius of eq 2.2
- * changes along the orbit at phi, m/rad: 0 on the groove. */
-double cfi_rolling_radius_slope(const cfi_recess *g, double phi);
+/* The same in region r whatever phi: r's formulas read past its ends. A
+ * simulated ball's region is the model's discrete state, switched at the
+ * located crossing of a boundary, so that its right-hand side is smooth
+ * inside every step and changes only where the run restarts. */
+cfi_raceway cfi_raceway_in(const cfi_recess *g, double phi, cf_region r);
+
+/* d Delta r' / d phi in region r (read as cfi_raceway_in does), the rate
+ * at which the rolling radius of eq 2.2 changes along the orbit at phi,
+ * m/rad: 0 on the groove. */
+double cfi_rolling_radius_slope(const cfi_recess *g, double phi, cf_region r);
 
 /* The raceway outside [psi_1, psi_4), the groove: offset and sink 0, and the
  * rolling radius sqrt(R R) is R exactly. */
@@ -75,9 +82,10 @@ static inline cfi_raceway cfi_groove_raceway(const cfi_recess *g)
 
 /* Whether a ball is clear of [psi_1, psi_4] by the margin and the outline's
  * reach, so surely on the groove: a test that spares the right-hand side
- * cfi_raceway_at's call for most balls. The angle from the centre is wrapped with plain arithmetic; its
- * error, a few ulps of phi, is far inside the margin, and cfi_raceway_at
- * decides exactly for the balls this leaves. */
+ * cfi_raceway_in's call for most balls. The angle from the centre is
+ * wrapped with plain arithmetic; its error, a few ulps of phi, is far
+ * inside the margin, and cfi_raceway_in decides exactly for the balls this
+ * leaves. */
 static inline int cfi_surely_on_groove(const cfi_recess *g, double phi)
 {
     double a = phi - g->centre, q = a * (0.5 / CFI_PI);
@@ -88,10 +96,12 @@ static inline int cfi_surely_on_groove(const cfi_recess *g, double phi)
     return d < g->off[0] - m || d > g->off[3] + m;
 }
 
-/* cfi_raceway_at, through the quick test first. */
-static inline cfi_raceway cfi_raceway_quick(const cfi_recess *g, double phi)
+/* cfi_raceway_in, through the quick test first for a ball on the groove. */
+static inline cfi_raceway cfi_raceway_quick(const cfi_recess *g, double phi, cf_region r)
 {
-    return cfi_surely_on_groove(g, phi) ? cfi_groove_raceway(g) : cfi_raceway_at(g, phi);
+    return r == CF_REGION_CONVENTIONAL && cfi_surely_on_groove(g, phi)
+               ? cfi_groove_raceway(g)
+               : cfi_raceway_in(g, phi, r);
 }
 
 /* Eq 2.2's V_1 = omega_m d_m / 2 at a shaft speed, m/s. */

@@ -239,7 +239,7 @@ int cfi_model_start(cfi_model *m, double *y, int at_equilibrium)
         m->grips[j] = (cfi_grip){0, 0};
     }
     if (m->stick_slip)
-        cfi_model_settle_spins(m, y, NULL, 0, NULL);
+        cfi_model_settle_spins(m, y, NULL, 0, NULL, NULL);
     return CF_OK;
 }
 
@@ -317,12 +317,14 @@ static int region_after(const cfi_model *m, const cfi_step_end *end, int j, doub
     return cfi_raceway_at(&m->recess, phi).region;
 }
 
-static int update_regions(cfi_model *m, const cfi_step_end *end)
+/* crossed[j] is set when ball j changes region. */
+static int update_regions(cfi_model *m, const cfi_step_end *end, unsigned char *crossed)
 {
     const double *phi = end->y + m->state.ball_angle;
     for (int j = 0; j < m->n; j++) {
         int now = region_after(m, end, j, phi[j]), was = m->regions[j];
         m->regions[j] = now;
+        crossed[j] = now != was;
         if ((was == CF_REGION_CONVENTIONAL) == (now == CF_REGION_CONVENTIONAL))
             continue;
         cf_event e = new_event(
@@ -358,7 +360,7 @@ static int release_balls(cfi_model *m, double *y, const unsigned char *released)
             double slope;
             if (!cfi_ball_touching(m, ball)) {
                 y[m->state.ball_speed + ball] =
-                    cfi_rolling_speed_at(m, y[m->state.ball_angle + ball], &slope);
+                    cfi_rolling_speed_at(m, ball, y[m->state.ball_angle + ball], &slope);
                 reset = 1;
             }
         }
@@ -369,29 +371,31 @@ static int release_balls(cfi_model *m, double *y, const unsigned char *released)
 /* The ball model's own discrete state, after the pairs'; the event values
  * at the step's end still hold for the balls unless a pair changed. */
 static int update_balls(cfi_model *m, const cfi_step_end *end, const unsigned char *released,
-                        int pairs_changed)
+                        const unsigned char *crossed, int pairs_changed)
 {
     int changed = 0;
     if (m->stick_slip)
-        changed |= cfi_model_settle_spins(m, end->y, end->roots, end->n_roots,
+        changed |= cfi_model_settle_spins(m, end->y, end->roots, end->n_roots, crossed,
                                           pairs_changed ? NULL : end->g);
     if (m->ball_model == CF_BALL_MODEL_PAPER)
         changed |= release_balls(m, end->y, released);
     return changed;
 }
 
+/* A ball's region is part of the right-hand side (cfi_raceway_in), so a
+ * crossing changes it as a pair's contact does. */
 int cfi_model_after_step(cfi_model *m, const cfi_step_end *end, int *changed, double *min_gap)
 {
-    unsigned char released[CFI_MAX_BALLS] = {0};
+    unsigned char released[CFI_MAX_BALLS] = {0}, crossed[CFI_MAX_BALLS] = {0};
     int pairs_changed = 0;
     if (!ring_in_bearing(m, end->y))
         return CF_ENONFINITE;
     int rc = update_pairs(m, end, &pairs_changed, min_gap, released);
     if (rc == CF_OK)
-        rc = update_regions(m, end);
-    if (pairs_changed)
+        rc = update_regions(m, end, crossed);
+    if (pairs_changed || memchr(crossed, 1, (size_t)m->n))
         *changed = 1;
-    if (rc == CF_OK && update_balls(m, end, released, pairs_changed))
+    if (rc == CF_OK && update_balls(m, end, released, crossed, pairs_changed))
         *changed = 1;
     return rc;
 }

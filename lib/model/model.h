@@ -207,20 +207,24 @@ double cfi_pair_force(const cfi_model *m, double gap);
 /* Whether ball j touches a neighbour, by the pairs' record. */
 int cfi_ball_touching(const cfi_model *m, int j);
 
-/* The rolling speed V(phi) of eq 2.2 where a ball stands, m/s, and its rate
- * of change along the orbit, dV/dphi, m/s per rad. */
-double cfi_rolling_speed_at(const cfi_model *m, double phi, double *slope);
+/* The rolling speed V(phi) of eq 2.2 where ball j stands, in the region
+ * the model holds it in, m/s, and its rate of change along the orbit,
+ * dV/dphi, m/s per rad. */
+double cfi_rolling_speed_at(const cfi_model *m, int j, double phi, double *slope);
 
 /* Spin ball model under Coulomb's law: every ball's grips and every
  * touching pair's slip that hold in state y (spin.h), from those recorded
  * and the roots that ended the step, the slip left at a contact that has
- * just begun to stick taken out of y; whether any of it changed. g: the
- * event functions at y under the recorded discrete state, or NULL; where
- * no root fired, their margins say without solving the balls again that
- * nothing switches, unless one is at or below 0 (or is the constant of a
- * contact without friction). */
+ * just begun to stick, or that a sticking one has drifted by, taken out of
+ * y; whether any of it changed. crossed (n): the balls that have just
+ * changed region, whose sticking contacts may have had their rolling radius
+ * jump, or NULL for every ball (at the start). g: the event functions at y
+ * under the recorded discrete state, or NULL; where no root fired, their
+ * margins say without solving the balls again that nothing switches,
+ * unless one is at or below 0 (or is the constant of a contact without
+ * friction). */
 int cfi_model_settle_spins(cfi_model *m, double *y, const cfi_root *roots, size_t n_roots,
-                           const double *g);
+                           const unsigned char *crossed, const double *g);
 
 /* The rows of a ball in the derivative: its angle's, its speed's and (with
  * spins) its spin's rates. */

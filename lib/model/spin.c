@@ -102,9 +102,11 @@ cfi_spin_motion cfi_spin_motion_of(const cfi_model *m, const cfi_spin_ball *b, c
  * rate at 0, so the slip stays where the stick began: at a located zero,
  * within the root's 1e-12 s times the slip's rate (some 1e-8 m/s), then
  * moved only by the integrator's error where the rolling radius varies, a
- * fraction of its tolerance per step. A slip past this bound (a rolling
- * radius that jumps, as at the square end of a tabled recess, or a start
- * that is not rolling) is slipping. */
+ * fraction of its tolerance per step, but more where a step passes a kink
+ * of the outline's mean. A slip past this bound just after a region's
+ * boundary (a rolling radius that jumps, as at the square end of a tabled
+ * recess) or at the start (one that is not rolling) is slipping; anywhere
+ * else it is that error, and it is taken away. */
 double cfi_spin_slip_allowed(const cfi_model *m, double surface)
 {
     return 1e-6 * (1.0 + surface + m->inner_speed);
@@ -116,13 +118,13 @@ static double slip_allowed(const cfi_model *m, const cfi_spin_ball *b)
 }
 
 /* Contact k of a sticking grip g: it goes on sticking, or slips against
- * the force it would need, or the way it already slips. known is the
- * motion under g when the caller has it, else NULL. */
+ * the force it would need, or, just after a crossing, the way it already
+ * slips. known is the motion under g when the caller has it, else NULL. */
 static int settle_stick(const cfi_model *m, const cfi_spin_ball *b, cfi_grip *g, int k,
-                        const cfi_spin_motion *known)
+                        int crossed, const cfi_spin_motion *known)
 {
     double f = (known ? *known : cfi_spin_motion_of(m, b, *g)).force[k];
-    if (fabs(b->slip[k]) > slip_allowed(m, b)) {
+    if (crossed && fabs(b->slip[k]) > slip_allowed(m, b)) {
         set_mode(g, k, b->slip[k] > 0.0 ? 1 : -1);
         return 1;
     }
@@ -161,7 +163,8 @@ static int settle_unloaded(cfi_grip *g, int k, double slip)
 }
 
 int cfi_spin_settle(const cfi_model *m, const cfi_spin_ball *b, cfi_grip *g,
-                    const int fired[CFI_RACE_CONTACTS], const cfi_spin_motion *known)
+                    const int fired[CFI_RACE_CONTACTS], int crossed,
+                    const cfi_spin_motion *known)
 {
     cfi_grip was = *g;
     for (int pass = 0; pass < SETTLE_PASSES; pass++) {
@@ -171,7 +174,7 @@ int cfi_spin_settle(const cfi_model *m, const cfi_spin_ball *b, cfi_grip *g,
             if (!(limit_of(m, b, k) > 0.0)) {
                 moved |= settle_unloaded(g, k, b->slip[k]);
             } else if (mode == 0) {
-                moved |= settle_stick(m, b, g, k, moved ? NULL : known);
+                moved |= settle_stick(m, b, g, k, crossed, moved ? NULL : known);
             } else if ((pass == 0 && fired[k]) || mode * b->slip[k] < 0.0) {
                 moved |= settle_reversal(m, b, g, k);
             }
@@ -267,7 +270,7 @@ int cfi_spin_stick_impulse(const cfi_model *m, const cfi_spin_ball *b, cfi_grip 
     int stuck[2], fresh = 0;
     for (int k = 0; k < 2; k++) {
         stuck[k] = mode_of(now, k) == 0 && limit_of(m, b, k) > 0.0;
-        fresh |= stuck[k] && mode_of(was, k) != 0;
+        fresh |= stuck[k] && (mode_of(was, k) != 0 || fabs(b->slip[k]) > slip_allowed(m, b));
     }
     *dv = *dw = 0.0;
     if (!fresh)

@@ -59,24 +59,31 @@ void cfi_spin_solve(const cfi_model *m, cfi_spin_ball *b, cfi_spin_motion *motio
                     double *twist);
 
 /* The changes of v (m/s) and omega (rad/s) by the impulses at the
- * contacts that stick in `now` but did not in `was` (with any other
- * contact sticking in `now`) that bring their slips to 0:
- * A J = -s over the sticking set, A the Delassus matrix. Whether there
- * are any. */
+ * contacts that stick in `now` but did not in `was`, or that carry more
+ * slip than they may (with any other contact sticking in `now`), that
+ * bring their slips to 0: A J = -s over the sticking set, A the Delassus
+ * matrix. Whether there are any. */
 int cfi_spin_stick_impulse(const cfi_model *m, const cfi_spin_ball *b, cfi_grip was,
                            cfi_grip now, double *dv, double *dw);
 
 /* The slip, m/s, that a sticking contact (or a stuck pair) may carry at
- * surface speeds of surface (m/s): past it, it slips. */
+ * surface speeds of surface (m/s) without being set right: past it, a
+ * stuck pair slips, and a contact slips where its rolling radius may have
+ * jumped, and is given the impulse that takes the slip away elsewhere. */
 double cfi_spin_slip_allowed(const cfi_model *m, double surface);
 
 /* The grips that hold for b, from g: a sticking contact whose force would
  * pass mu Q slips against it; a slipping one whose slip has passed 0 (or
  * whose root fired) sticks if its force then stays within mu Q, and slips
- * the other way if not. known: b's motion under g as cfi_spin_motion_of
- * gives it, where the caller has it at hand (else NULL). Returns whether
- * g changed. */
+ * the other way if not. A sticking contact that carries more slip than it
+ * may slips too, the way it slides, where the ball has just crossed into
+ * another region (`crossed`: its rolling radius may have jumped) or the run
+ * starts; elsewhere that slip is the integrator's drift off the sticking
+ * constraint, and it goes on sticking. known: b's motion under g as
+ * cfi_spin_motion_of gives it, where the caller has it at hand (else NULL).
+ * Returns whether g changed. */
 int cfi_spin_settle(const cfi_model *m, const cfi_spin_ball *b, cfi_grip *g,
-                    const int fired[CFI_RACE_CONTACTS], const cfi_spin_motion *known);
+                    const int fired[CFI_RACE_CONTACTS], int crossed,
+                    const cfi_spin_motion *known);
 
 #endif /* CAGEFREE_SPIN_H */

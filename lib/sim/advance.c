@@ -101,9 +101,12 @@ static void rewind_to_now(cf_sim *s)
     size_t n = (size_t)m->n;
     memcpy(s->y, s->y_now, m->state.size * sizeof *s->y);
     s->t = s->now;
-    memcpy(m->pairs, s->pairs_before, n * sizeof *m->pairs);
-    memcpy(m->regions, s->regions_before, n * sizeof *m->regions);
-    memcpy(m->grips, s->grips_before, n * sizeof *m->grips);
+    if (s->at_step_end) {
+        memcpy(m->pairs, s->pairs_before, n * sizeof *m->pairs);
+        memcpy(m->regions, s->regions_before, n * sizeof *m->regions);
+        memcpy(m->grips, s->grips_before, n * sizeof *m->grips);
+    }
+    s->at_step_end = 0;
     s->n_pending = 0;
     cfi_dispersion_rewind(&s->dispersion, m, s->t, s->y);
 }
@@ -185,16 +188,28 @@ static int after_step(cf_sim *s)
     cfi_step_end end = {s->t,     s->y,   s->ode.fired, s->ode.n_fired,
                         s->ode.m ? s->ode.g0 : NULL, report, s};
     int rc = cfi_model_after_step(m, &end, &changed, &s->min_gap);
+    s->at_step_end = 1;
     if (changed)
         cfi_ode_restart(&s->ode); /* the discrete state switched the right-hand side,
                                    * or the model reset a ball's speed */
     return rc;
 }
 
-void cfi_sim_sample(const cf_sim *s, double t, const double *y, double *deriv, double *row)
+cfi_model cfi_sim_model_inside(const cf_sim *s)
 {
-    const cfi_state_layout *L = &s->model.state;
-    cfi_model_rhs(t, y, deriv, (void *)&s->model);
+    cfi_model m = s->model;
+    if (s->at_step_end) {
+        m.pairs = s->pairs_before;
+        m.regions = s->regions_before;
+        m.grips = s->grips_before;
+    }
+    return m;
+}
+
+void cfi_sim_sample(const cfi_model *m, double t, const double *y, double *deriv, double *row)
+{
+    const cfi_state_layout *L = &m->state;
+    cfi_model_rhs(t, y, deriv, (void *)m);
     row[0] = t;
     for (int i = 0; i < 3; i++) {
         row[1 + i] = y[L->ring_pos + i];
@@ -205,12 +220,12 @@ void cfi_sim_sample(const cf_sim *s, double t, const double *y, double *deriv, d
 
 /* A measured sample: the ring's, then the housing's and the sensor's
  * (cfi_model_measure), the sensor with sample k's noise. */
-static void sample_measured(const cf_sim *s, unsigned long long k, double t, const double *y,
-                            double *row)
+static void sample_measured(const cf_sim *s, const cfi_model *m, unsigned long long k,
+                            double t, const double *y, double *row)
 {
-    cfi_sim_sample(s, t, y, s->deriv, row);
-    cfi_model_measure(&s->model, y, s->deriv, row + CF_SAMPLE_FIELDS);
-    row[CF_MEASURED_FIELDS - 1] += cfi_sensor_noise(&s->model.sensor, k);
+    cfi_sim_sample(m, t, y, s->deriv, row);
+    cfi_model_measure(m, y, s->deriv, row + CF_SAMPLE_FIELDS);
+    row[CF_MEASURED_FIELDS - 1] += cfi_sensor_noise(&m->sensor, k);
 }
 
 typedef struct recorder {
@@ -239,6 +254,7 @@ static const double *state_at(const cf_sim *s, double t, double *out)
  * the record, so that every sample written is a number. */
 static int record_due(cf_sim *s, recorder *r, double t1)
 {
+    cfi_model inside = cfi_sim_model_inside(s);
     for (; r->written < r->capacity; r->written++, s->next_k++) {
         double tk = sample_time(s, s->next_k);
         if (tk > t1)
@@ -248,9 +264,9 @@ static int record_due(cf_sim *s, recorder *r, double t1)
             return CF_ENONFINITE; /* no dense output covers tk: cannot happen */
         double *row = r->buf + r->width * r->written;
         if (r->width == CF_MEASURED_FIELDS)
-            sample_measured(s, s->next_k, tk, y, row);
+            sample_measured(s, &inside, s->next_k, tk, y, row);
         else
-            cfi_sim_sample(s, tk, y, s->deriv, row);
+            cfi_sim_sample(&inside, tk, y, s->deriv, row);
         if (!cfi_all_finite(row, r->width))
             return CF_ENONFINITE;
     }
@@ -297,6 +313,8 @@ static int run(cf_sim *s, double t_end, recorder *r)
             break;
         }
         rc = cfi_ode_step(&s->ode, cfi_model_rhs, &s->model, &s->t, s->y, step_bound(s));
+        if (rc == CF_OK)
+            s->at_step_end = 0;
         if (rc == CF_OK && r)
             rc = record_due(s, r, fmin(s->t, t_end));
         if (rc == CF_OK)

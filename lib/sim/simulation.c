@@ -260,7 +260,8 @@ int cf_sim_ring(const cf_sim *s, double out[9])
     double deriv[CFI_STATE_MAX];
     const cfi_state_layout *L = &s->model.state;
     if (s->started) {
-        cfi_sim_sample(s, s->now, cfi_sim_state_now(s), deriv, row);
+        cfi_model m = s->now < s->t ? cfi_sim_model_inside(s) : s->model;
+        cfi_sim_sample(&m, s->now, cfi_sim_state_now(s), deriv, row);
     } else {
         memcpy(row + 1, s->y + L->ring_pos, 3 * sizeof *row);
         memcpy(row + 4, s->y + L->ring_vel, 3 * sizeof *row);

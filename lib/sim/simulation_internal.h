@@ -35,10 +35,12 @@ struct cf_sim {
     size_t n_pending;
     double deliver_until; /* the current call's end: later events wait */
     /* The model's discrete state as the last step began: what holds inside
-     * it, where a restart goes back to. */
+     * it, where a restart goes back to, once the model has been moved to the
+     * step's end (at_step_end). */
     cfi_pair *pairs_before;
     int *regions_before;
     cfi_grip *grips_before;
+    int at_step_end;
     unsigned long base_steps, base_rejected, base_rhs; /* from earlier ode inits */
     unsigned long events, collisions;
     double min_gap;
@@ -54,10 +56,17 @@ static inline const double *cfi_sim_state_now(const cf_sim *s)
     return s->now < s->t ? s->y_now : s->y;
 }
 
-/* One sample of the ring at (t, y): time, displacement, velocity and the
- * acceleration the right-hand side gives (deriv is scratch of the state's
- * size). */
-void cfi_sim_sample(const cf_sim *s, double t, const double *y, double *deriv, double *row);
+/* The model under the discrete state that holds inside the last accepted
+ * step (the right-hand side's, since a ball's region is part of it): the
+ * samples of the step and the readings at a caller's time within it are
+ * taken under it, whether or not the model has been moved to the step's
+ * end, so that they do not depend on where a call ended. */
+cfi_model cfi_sim_model_inside(const cf_sim *s);
+
+/* One sample of the ring of model m at (t, y): time, displacement,
+ * velocity and the acceleration the right-hand side gives (deriv is
+ * scratch of the state's size). */
+void cfi_sim_sample(const cfi_model *m, double t, const double *y, double *deriv, double *row);
 
 /* The model's constants and the current state, for tools that time or
  * check the right-hand side on the states of a real run (tests/bench/):

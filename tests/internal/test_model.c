@@ -268,11 +268,14 @@ static void describe(const cfi_state_layout *L, size_t k, char *out, size_t size
         snprintf(out, size, "speed of ball %zu", k - L->ball_speed);
 }
 
-/* The model's derivative at the fixture's state, checked against the
+/* The model's derivative at the fixture's state, each ball held in the
+ * region it stands in (as a run holds it), checked against the
  * expectation; returned in got. */
 static void check_rhs(fixture *f, const expectation *e, double *got)
 {
     const cfi_state_layout *L = &f->m.state;
+    for (int j = 0; j < f->m.n; j++)
+        f->regions[j] = cfi_raceway_at(&f->m.recess, f->y[L->ball_angle + (size_t)j]).region;
     assert_int_equal(cfi_model_rhs(0.0, f->y, got, &f->m), 0);
     for (size_t k = 0; k < L->size; k++) {
         if (fabs(got[k] - e->want[k]) <= e->slack[k])

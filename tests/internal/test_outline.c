@@ -227,7 +227,7 @@ static void test_raceway_continuous(void **state)
             cfi_raceway lo = cfi_raceway_at(&c.g, psi - gap), hi = cfi_raceway_at(&c.g, psi + gap);
             assert_true(fabs(hi.offset - lo.offset) <= 4.0 * bound * gap + 1e-18);
             assert_true(fabs(hi.sink - lo.sink) <= 4.0 * bound * gap + 1e-18);
-            assert_true(isfinite(cfi_rolling_radius_slope(&c.g, psi + gap)));
+            assert_true(isfinite(cfi_rolling_radius_slope(&c.g, psi + gap, hi.region)));
         }
         /* 0.1 mm beyond psi_1 the ball feels the recess only when w_d < a */
         cfi_raceway out = cfi_raceway_at(&c.g, c.g.centre + c.g.off[0] - 1e-4 / c.g.r_c);

@@ -20,6 +20,9 @@
  * solved below by hand for either. Q_i is the model's contact force (its
  * own tests check it), Q_o = Q_i + m v^2 / r_m - m g sin(phi).
  *
+ * Then, at the defaults, that a sticking contact begins to slip only where
+ * its friction gives out, never on the integrator's drift alone.
+ *
  * And the model's end-of-step call (cfi_model_rhs_end), which shares one
  * solution of the balls among the right-hand side, the event functions and
  * the collision horizon, against the three called apart; and the settling
@@ -35,13 +38,25 @@
 /*
  * The switch is a root of mu Q_k - |F_k|, bracketed to 1e-12 s on the
  * step's dense output; the step is then integrated again up to it, and
- * that state differs from the dense one by less than the step's error
- * (rtol 1e-6 of each component). Q and F move with the state by that
- * relative amount at most, and F is of the size of mu Q at the switch: at
- * the switch |F_k| / (mu Q_k) - 1 lies within a few 1e-6 of 0 (the root
- * has fired, so at or above 0). 2e-5 bounds it.
+ * that state differs from the dense one by less than the step's error,
+ * which the error test holds to sqrt(n) times each component's tolerance
+ * at most (an RMS over n components of at most 1). F is of the size of
+ * mu Q at the switch and moves with the state by rtol (1e-6) relatively,
+ * within a few 1e-6: 2e-5 bounds it. Q ~ delta^(3/2) moves by 1.5 times the
+ * approach's relative error, and the ring's position is held to atol
+ * (1e-9 m) absolutely, which at an approach of some 2 um is 5e-4
+ * relatively. So at the switch |F_k| / (mu Q_k) - 1 lies within
+ * 2e-5 + 1.5 sqrt(n) atol / delta of 0 (the root has fired, so at or
+ * above 0 on the dense output).
  */
-#define SWITCH_TOL 2e-5
+#define SWITCH_REL 2e-5
+
+static double switch_tol(const cfi_model *m, double approach)
+{
+    double atol = 0.0;
+    assert_int_equal(cf_sim_option_default(CF_SIM_ATOL, &atol), CF_OK);
+    return SWITCH_REL + 1.5 * sqrt((double)m->state.size) * atol / approach;
+}
 
 typedef struct ball_at {
     double phi, v, omega, q_i, q_o, push; /* rad, m/s, rad/s, N, N, N */
@@ -125,7 +140,8 @@ static void stick_to_slip_located(void **state)
                 double excess = fabs(f[c]) / limit - 1.0;
                 worst = fmax(worst, fabs(excess));
                 checked++;
-                assert_true(excess >= -SWITCH_TOL && excess <= SWITCH_TOL);
+                double tol = switch_tol(m, cfi_model_ball_contact(m, s->y, j).line.approach);
+                assert_true(excess >= -tol && excess <= tol);
                 /* it slips against the force it could not get */
                 assert_int_equal(mode_of(m->grips[j], c), f[c] > 0.0 ? -1 : 1);
             }
@@ -220,8 +236,8 @@ static int check_settling(const cf_sim_def *d, int steps)
         memcpy(y[0], s->y, n * sizeof *s->y);
         memcpy(y[1], s->y, n * sizeof *s->y);
         cfi_model_events(s->t, s->y, g, &m[0]);
-        int by_margins = cfi_model_settle_spins(&m[0], y[0], NULL, 0, g);
-        int solved = cfi_model_settle_spins(&m[1], y[1], NULL, 0, NULL);
+        int by_margins = cfi_model_settle_spins(&m[0], y[0], NULL, 0, NULL, g);
+        int solved = cfi_model_settle_spins(&m[1], y[1], NULL, 0, NULL, NULL);
         assert_int_equal(by_margins, solved);
         assert_memory_equal(grips[0], grips[1], (size_t)m[0].n * sizeof grips[0][0]);
         assert_memory_equal(pairs[0], pairs[1], (size_t)m[0].n * sizeof pairs[0][0]);
@@ -250,12 +266,74 @@ static void settling_by_margins(void **state)
     assert_true(pairs > 0);
 }
 
+/* Whether ball j of the run has a root of its own among those that ended
+ * the last step. */
+static int own_root(const cf_sim *s, int j)
+{
+    const cfi_model *m = &s->model;
+    for (size_t q = 0; q < s->ode.n_fired; q++) {
+        size_t k = s->ode.fired[q].k;
+        int ball = k < cfi_event_count(m->n, 0)
+                       ? (int)(k / CFI_SLOTS_PER_BALL)
+                       : (int)((k - cfi_event_count(m->n, 0)) / CFI_SPIN_SLOTS);
+        if (ball == j)
+            return 1;
+    }
+    return 0;
+}
+
+/*
+ * Over 0.1 s of the paper's scenario at the defaults (ten balls, each
+ * through the recess once or more), a sticking race contact begins to slip
+ * only where its friction gives out: at a step that a root of its own ball
+ * ended (its margin, or its neighbour's contact whose switch moves its
+ * force, or a boundary), where its ball has just crossed into another
+ * region, or where its load has vanished. A slip that the integrator's
+ * drift alone left on a sticking contact (passing a kink of the rolling
+ * radius's slope) is projected away instead; taken for a slip, it made
+ * some 350 switches a second on their own, each undone within
+ * microseconds.
+ */
+static void slips_only_where_friction_gives_out(void **state)
+{
+    (void)state;
+    cf_bearing *b = paper_bearing();
+    cf_sim *s = NULL;
+    assert_int_equal(cf_sim_create(b, &s), CF_OK);
+    const cfi_model *m = &s->model;
+    double steps = -1.0;
+    int switches = 0;
+    for (int k = 1; k <= 10000; k++) {
+        assert_int_equal(cf_sim_advance(s, k * 1e-5), CF_OK);
+        double now = (double)(s->base_steps + s->ode.n_accepted);
+        if (now == steps)
+            continue;
+        steps = now;
+        for (int j = 0; j < m->n; j++) {
+            for (int c = 0; c < 2; c++) {
+                if (mode_of(s->grips_before[j], c) != 0 || mode_of(m->grips[j], c) == 0)
+                    continue;
+                switches++;
+                int crossed = s->regions_before[j] != m->regions[j];
+                int unloaded = !(cfi_model_ball_contact(m, s->y, j).force > 0.0);
+                assert_true(own_root(s, j) || crossed || unloaded);
+            }
+        }
+    }
+    print_message("%d switches from stick to slip in 0.1 s, each where friction gave out\n",
+                  switches);
+    assert_true(switches > 0);
+    cf_sim_free(s);
+    cf_bearing_free(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(stick_to_slip_located),
         cmocka_unit_test(rhs_end_is_the_three_calls),
         cmocka_unit_test(settling_by_margins),
+        cmocka_unit_test(slips_only_where_friction_gives_out),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -26,21 +26,26 @@
 #include "testutil.h"
 
 #define N_SAMPLES 401
-/* 1.1: the integrator no longer cuts a step at the end of each call, so the
- * samples are read from the dense output of the steps of the whole run
- * (1.0's pin, 0x6f824592bd6927a8, had the last step cut at 20 ms). */
-#define PINNED_FIXED_ANGLE UINT64_C(0x072f9ce265fd7215)
-/* 1.2: the groove-centre contact model, the new default. The fixed-angle
- * model keeps 1.1's numbers: the pin above is unchanged. */
-#define PINNED_GROOVE UINT64_C(0x97d70d1ae96942a7)
-/* 1.2: the spin ball model (ball_model = spin, Coulomb's traction). The
- * orbital model keeps its numbers: the pins above are unchanged. */
-#define PINNED_SPIN UINT64_C(0x0c417c50af0322db)
-/* 1.2: the outline's mean over the edge contact (outline_window 0.2 mm)
- * and the spin model's own largest step (max_step 0: 0.1 ms), the new
- * defaults. With outline_window = 0 and max_step = 20 us each model keeps
- * its numbers: the three pins above are of those, and unchanged. */
-#define PINNED_DEFAULT UINT64_C(0x21ed7de6e6349d79)
+/*
+ * The pins' history: 1.1 read the samples from the dense output of the
+ * whole run's steps (1.0's fixed-angle pin, 0x6f824592bd6927a8, had the last
+ * step cut at 20 ms); 1.2 added the groove-centre contact model, the spin
+ * ball model, the outline's mean over the edge contact and the spin model's
+ * own largest step, each pinned as it came (the first three with the outline
+ * read at a point and max_step 20 us, the last at the defaults), each
+ * keeping the earlier pins. Then a ball's region became the model's discrete
+ * state, switched only at the located crossing of a boundary (the right-hand
+ * side had read it from the ball's angle, so a step that reached a boundary
+ * saw the switch in its last stages), and a sticking contact's drift was
+ * projected away rather than taken for a slip: every model's numbers moved
+ * within its integration error (the fixed-angle model's rms a_x at the
+ * defaults from 0.26 % to 0.09 % off the converged run), and every pin was
+ * made anew.
+ */
+#define PINNED_FIXED_ANGLE UINT64_C(0x47ea350cef223c61)
+#define PINNED_GROOVE UINT64_C(0x2a50d80411be341d)
+#define PINNED_SPIN UINT64_C(0x9071838aebb9d68f)
+#define PINNED_DEFAULT UINT64_C(0xa245f0f0fe0ba5cc)
 
 #if defined(__x86_64__) && defined(__SSE2_MATH__) && !defined(__FMA__) && \
     !defined(__FAST_MATH__) && defined(__GLIBC__)

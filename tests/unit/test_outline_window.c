@@ -1,25 +1,29 @@
 /*
- * test_outline_window.c - what the outline's mean over the ball's contact
- * (CF_PARAM_OUTLINE_WINDOW) does to a run of the spin model.
+ * test_outline_window.c - a run of the spin model at its default steps,
+ * with the outline's mean over the ball's contact (CF_PARAM_OUTLINE_WINDOW)
+ * and read at a point, against the converged run.
  *
  * Read at a point (window 0, eq 3.1 as the paper has it), the outline meets
- * its tips with a vertical tangent, and as a ball passes psi_2 or nears
- * psi_3 its outer rolling radius changes at an unbounded rate; the
- * integrator's error test does not see the square root, and at the default
- * steps a ball's speed strays from the converged run by some 5 % of V_1 for
- * tens of microseconds. With the window the rate is bounded and the
- * default steps follow the converged run.
+ * its tips with a vertical tangent; with the window, the rolling radius's
+ * slope has square-root kinks where the window's ends pass the tips. Up to
+ * 1.2's first cut of the window, a ball's speed strayed there by some 5 %
+ * of V_1 for tens of microseconds: the steps that passed a kink, or a
+ * boundary psi_k whose region the right-hand side read from the ball's
+ * angle inside the step, left the sticking contact a slip past the one it
+ * may carry, and the settling took it for a slip. Now a ball's region
+ * switches only at the located crossing (cfi_raceway_in), and a sticking
+ * contact's slip away from a crossing is taken for the integrator's drift
+ * and projected away (spin.c), so both readings follow the converged run.
  *
  * The check: every ball's speed every 10 us over the paper's first 18.5 ms
  * (three balls cross the recess), at the default steps (max_step 0: the
  * spin model's own, 0.1 ms) and at max_step 1 ms (the collision horizon
  * alone bounds the step), against a reference at rtol 1e-9 and max_step
- * 0.5 us. The bound, 1e-3 of V_1 (1.7 mm/s), is the last digit of the
- * recess speeds the docs quote (0.949 V_1); measured: 3.8e-4 and 2.4e-4.
- * The reference's own error, by the same comparison against one at rtol
- * 1e-10 and max_step 0.2 us, is below 1e-5 of V_1. Read at a point, the
- * same comparison gives some 5e-2, which the test also asserts, so that it
- * shows the window is what mends the run.
+ * 0.5 us, with the window and read at a point. The bound, 1e-3 of V_1
+ * (1.7 mm/s), is the last digit of the recess speeds the docs quote
+ * (0.949 V_1); measured: 2.0e-4 and 1.9e-4 with the window, 3.0e-4 and
+ * 3.0e-4 at a point. The reference's own error, by the same comparison
+ * against one at rtol 1e-10 and max_step 0.2 us, is below 1e-5 of V_1.
  */
 #include <stdlib.h>
 
@@ -70,7 +74,7 @@ static double rolling_speed(void)
     return v1;
 }
 
-static void test_window_mends_the_tips(void **state)
+static void test_speeds_follow_the_converged_run(void **state)
 {
     (void)state;
     double *ref = malloc(3 * SAMPLES * BALLS * sizeof *ref), *run = ref + SAMPLES * BALLS;
@@ -84,21 +88,23 @@ static void test_window_mends_the_tips(void **state)
     ball_speeds(WINDOW, 1e-3, 1e-6, run);
     double at_1ms = largest_gap(run, ref) / v1;
     ball_speeds(0.0, 5e-7, 1e-9, ref);
-    ball_speeds(0.0, 2e-5, 1e-6, run);
+    ball_speeds(0.0, 0.0, 1e-6, run);
     double pointwise = largest_gap(run, ref) / v1;
+    ball_speeds(0.0, 1e-3, 1e-6, run);
+    double pointwise_1ms = largest_gap(run, ref) / v1;
     print_message("largest speed error / V_1: reference %.2g; window %g m: %.2g at the "
-                  "default max_step, %.2g at 1 ms; at a point: %.2g at 20 us\n",
-                  own, WINDOW, at_default, at_1ms, pointwise);
+                  "default max_step, %.2g at 1 ms; at a point: %.2g and %.2g\n",
+                  own, WINDOW, at_default, at_1ms, pointwise, pointwise_1ms);
     assert_true(own < 1e-5);
     assert_true(at_default < 1e-3 && at_1ms < 1e-3);
-    assert_true(pointwise > 1e-2);
+    assert_true(pointwise < 1e-3 && pointwise_1ms < 1e-3);
     free(ref);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_window_mends_the_tips),
+        cmocka_unit_test(test_speeds_follow_the_converged_run),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
