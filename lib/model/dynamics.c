@@ -754,6 +754,36 @@ int cfi_model_rhs(double t, const double *y, double *dydt, void *ctx)
     return 0;
 }
 
+/* The forces on the ring at y into f (its loads given), as rates_at adds
+ * them up: the pairs' eq 2.9 loads before the balls' contacts under the
+ * spin model, after them under the others, so that they are bitwise its. */
+static void ring_forces(const cfi_model *d, const half_angle *h, const double *y,
+                        const double *pose, double f[CFI_POSE])
+{
+    const double *phi = y + d->state.ball_angle, *speed = y + d->state.ball_speed;
+    double unused[CFI_MAX_BALLS] = {0}; /* the balls' accelerations */
+    per_eval e = per_eval_of(d);
+    if (d->state.spins)
+        add_pair_forces(d, &e, h, y, pose, unused, NULL, NULL, f);
+    for (int j = 0; j < d->n; j++) {
+        cfi_ball_contact c = contact_on(d, pose, raceway_of(d, j, phi[j]), h[j], speed[j], NULL);
+        push_ring(d, h[j], c.line.normal, c.force, f);
+    }
+    if (!d->state.spins)
+        add_pair_forces(d, &e, h, y, pose, unused, NULL, NULL, f);
+}
+
+void cfi_model_ring_derivative(const cfi_model *d, const double *y, double *dydt)
+{
+    half_angle h[CFI_MAX_BALLS];
+    double f[CFI_POSE], pose[CFI_POSE];
+    halves_of(d, y, h);
+    ring_loads(d, f);
+    cfi_model_pose(d, y, pose);
+    ring_forces(d, h, y, pose, f);
+    cfi_model_ring_rates(d, y, f, dydt);
+}
+
 void cfi_model_measure(const cfi_model *d, const double *y, const double *dydt, double out[5])
 {
     const cfi_state_layout *L = &d->state;

@@ -485,21 +485,39 @@ static double stencil_centre(double d, double lo, double hi, double h)
     return d < lo ? fmin(d, lo - h) : fmax(d, hi + h);
 }
 
-/* A central difference of the edge offset of region r: the offset is
- * linear on the ramps and smooth on each outline between its kinks, and
- * the region boundaries are where its slope jumps (where the outline is
- * read at a point, its tips), so the stencil is kept to one side of them
- * rather than let straddle one. Its step, 1e-7 rad (some 3 nm on the
- * contact circle), puts the truncation error of a smooth outline near
- * 1e-14 of its slope and the rounding near 1e-9. */
-double cfi_rolling_radius_slope(const cfi_recess *g, double phi, cf_region r)
+/* The edge offset's rate in region r with the outline read at a point, by
+ * a central difference: the offset is linear on the ramps and smooth on the
+ * outline between its kinks, and the region boundaries are where its
+ * slope jumps (at the outline's tips, without bound), so the stencil is kept
+ * to one side of them rather than let straddle one. Its step, 1e-7 rad
+ * (some 3 nm on the contact circle), puts the truncation error of a smooth
+ * outline near 1e-14 of its slope and the rounding near 1e-9. */
+static double offset_rate_at_point(const cfi_recess *g, cf_region r, double d)
 {
-    double d = from_centre(g, phi), lo, hi;
-    if (r == CF_REGION_CONVENTIONAL && !within_reach(g, d))
-        return 0.0;
+    double lo, hi;
     region_span(g, r, d, &lo, &hi);
     double h = fmin(1e-7, 0.25 * (hi - lo)), c = stencil_centre(d, lo, hi, h);
-    double slope = (edge_offset_in(g, r, c + h) - edge_offset_in(g, r, c - h)) / (2.0 * h);
+    return (edge_offset_in(g, r, c + h) - edge_offset_in(g, r, c - h)) / (2.0 * h);
+}
+
+/* The edge offset's rate in region r with a window, exactly: the ramp's
+ * linear rise plus the rate of the outline's mean. */
+static double offset_rate(const cfi_recess *g, cf_region r, double d)
+{
+    if (g->window == 0.0)
+        return offset_rate_at_point(g, r, d);
+    double ramp = r == CF_REGION_ENTRY  ? g->w_d / (g->off[1] - g->off[0])
+                  : r == CF_REGION_EXIT ? -g->w_d / (g->off[3] - g->off[2])
+                                        : 0.0;
+    return ramp + g->r_c * cfi_outline_mean_rate(g, g->r_c * d);
+}
+
+double cfi_rolling_radius_slope(const cfi_recess *g, double phi, cf_region r)
+{
+    double d = from_centre(g, phi);
+    if (r == CF_REGION_CONVENTIONAL && !within_reach(g, d))
+        return 0.0;
     double e = edge_offset_in(g, r, d), rho = rolling_radius_of(g->ball_r, e);
-    return rho > 0.0 ? -e * slope / rho : 0.0; /* d sqrt(R^2 - e^2) = -e de / rho */
+    /* d sqrt(R^2 - e^2) = -e de / rho */
+    return rho > 0.0 ? -e * offset_rate(g, r, d) / rho : 0.0;
 }

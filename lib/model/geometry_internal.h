@@ -56,6 +56,10 @@ double cfi_outline_at(const cfi_recess *g, double x);
  * tips, m. */
 double cfi_outline_mean(const cfi_recess *g, double x);
 
+/* d/dx of that mean, exactly (W(x + a) - W(x - a)) / (2 a) by the
+ * fundamental theorem, a > 0. */
+double cfi_outline_mean_rate(const cfi_recess *g, double x);
+
 /* The ball feels the outline over a window of half length a >= 0 (m). */
 void cfi_recess_set_window(cfi_recess *g, double a);
 

@@ -59,6 +59,8 @@ static void build_balls(cfi_model *m, const double *opt, double alpha)
     m->impact_damping = 1.5 * (1.0 - opt[CF_SIM_RESTITUTION]);
     m->gravity = opt[CF_SIM_GRAVITY];
     m->ball_inertia = 0.4 * m->ball_mass * m->ball_r * m->ball_r;
+    m->per_mass = 1.0 / m->ball_mass;
+    m->per_inertia = 1.0 / m->ball_inertia;
     m->inner_speed = opt[CF_SIM_SHAFT_SPEED] * (m->pitch_r - m->ball_r * cos(alpha));
 }
 

@@ -69,10 +69,14 @@ typedef struct cfi_model {
     double gravity;          /* along -y, m/s^2 */
     double inner_speed;      /* U_i, the inner ring's surface speed at the contact, m/s */
     double ball_inertia;     /* (2/5) m R^2, kg m^2 */
+    double per_mass, per_inertia; /* 1/m and 1/I, 1/kg and 1/(kg m^2): the spin
+                                   * model's solves multiply, as the hot path's
+                                   * divisions would cost more than the rest */
     double contact_floor;    /* half the shortest ball-ball contact (eq 2.7 at the
                               * fastest approach two balls can have), s */
     cfi_pair *pairs;         /* n, owned by the caller */
-    int *regions;            /* n: each ball's cf_region at the last accepted step */
+    int *regions;            /* n: each ball's cf_region, the one its right-hand side
+                              * reads (cfi_raceway_in), switched at the located crossing */
     cfi_grip *grips;         /* n: each ball's race contacts at the last accepted step */
     /* with a housing (state.housing): its mass, its pedestal's stiffness and
      * damping, kg, N/m, N s/m */
@@ -236,6 +240,12 @@ enum { CFI_BALL_TERMS = 3 };
  * Jacobian's blocks: one ball's terms cost about 1/N of a right-hand side. */
 void cfi_model_ball_terms(const cfi_model *m, const double *y, const double *pose, int j,
                           double rates[CFI_BALL_TERMS], double f[CFI_POSE]);
+
+/* cfi_model_rhs's rows of the bodies the balls load (cfi_model_ring_rates'
+ * rows), bitwise, without solving the balls' own motion: what a sample of
+ * the ring and its housing and sensor needs. The balls' rows of dydt are
+ * left as they were. */
+void cfi_model_ring_derivative(const cfi_model *m, const double *y, double *dydt);
 
 /* The rows of the derivative of the bodies the balls load, in state y under
  * the forces f on the inner ring: its displacement and velocity, with free

@@ -84,6 +84,18 @@ double cfi_outline_mean(const cfi_recess *g, double x)
     return (area_to(g, x + a) - area_to(g, x - a)) / (2.0 * a);
 }
 
+/* The outline at x, 0 beyond its tips, where the mean counts none. */
+static double outline_within(const cfi_recess *g, double x)
+{
+    return fabs(x) < g->half_len ? cfi_outline_at(g, x) : 0.0;
+}
+
+double cfi_outline_mean_rate(const cfi_recess *g, double x)
+{
+    double a = g->window;
+    return (outline_within(g, x + a) - outline_within(g, x - a)) / (2.0 * a);
+}
+
 void cfi_recess_set_window(cfi_recess *g, double a)
 {
     g->window = a;

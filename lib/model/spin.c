@@ -33,8 +33,8 @@ static void set_mode(cfi_grip *g, int k, int mode)
 static void accelerate(const cfi_model *m, const cfi_spin_ball *b, const double *f,
                        cfi_spin_motion *out)
 {
-    out->accel = (b->push + f[0] + f[1]) / m->ball_mass;
-    out->spin_accel = (b->twist + b->arm[0] * f[0] + b->arm[1] * f[1]) / m->ball_inertia;
+    out->accel = (b->push + f[0] + f[1]) * m->per_mass;
+    out->spin_accel = (b->twist + b->arm[0] * f[0] + b->arm[1] * f[1]) * m->per_inertia;
 }
 
 /* The Delassus matrix of the ball's two contacts, A_kl = 1/m + a_k a_l / I:
@@ -44,7 +44,7 @@ static void delassus(const cfi_model *m, const cfi_spin_ball *b, double a[2][2])
 {
     for (int k = 0; k < 2; k++)
         for (int l = 0; l < 2; l++)
-            a[k][l] = 1.0 / m->ball_mass + b->arm[k] * b->arm[l] / m->ball_inertia;
+            a[k][l] = m->per_mass + b->arm[k] * b->arm[l] * m->per_inertia;
 }
 
 /* A_SS x_S = -r_S over the sticking set S (stuck[k]); x left as it is
@@ -278,7 +278,7 @@ int cfi_spin_stick_impulse(const cfi_model *m, const cfi_spin_ball *b, cfi_grip 
     double j[2] = {0.0, 0.0}, a[2][2];
     delassus(m, b, a);
     solve_sticking(a, b->slip, stuck, j);
-    *dv = (j[0] + j[1]) / m->ball_mass;
-    *dw = (b->arm[0] * j[0] + b->arm[1] * j[1]) / m->ball_inertia;
+    *dv = (j[0] + j[1]) * m->per_mass;
+    *dw = (b->arm[0] * j[0] + b->arm[1] * j[1]) * m->per_inertia;
     return 1;
 }

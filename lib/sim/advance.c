@@ -209,7 +209,7 @@ cfi_model cfi_sim_model_inside(const cf_sim *s)
 void cfi_sim_sample(const cfi_model *m, double t, const double *y, double *deriv, double *row)
 {
     const cfi_state_layout *L = &m->state;
-    cfi_model_rhs(t, y, deriv, (void *)m);
+    cfi_model_ring_derivative(m, y, deriv);
     row[0] = t;
     for (int i = 0; i < 3; i++) {
         row[1 + i] = y[L->ring_pos + i];

@@ -14,7 +14,8 @@
  *   closed forms, 1e-14 of b (2e-13 for the lens, whose arc and chord
  *   nearly cancel); 1e-12 of b is allowed.
  * - Its rate, by the fundamental theorem: d mean / dx =
- *   (W(x + a) - W(x - a)) / (2 a), so |d mean / dx| <= b / (2 a), where
+ *   (W(x + a) - W(x - a)) / (2 a) (cfi_outline_mean_rate, which the rolling
+ *   radius's slope uses), so |d mean / dx| <= b / (2 a), where
  *   the pointwise outline's rate is unbounded at the tips. Central
  *   differences of step 1e-9 m are compared with it to 1e-6 of b / a (their
  *   truncation, h^2 times the mean's third derivative, and rounding,
@@ -25,6 +26,12 @@
  *   of a box average; checked at the centre of the ellipse, where the series
  *   of b sqrt(1 - x^2 / l^2) gives the mean b (1 - a^2 / (6 l^2)) to within
  *   b a^4 / (40 l^4).
+ * - The slope of the rolling radius (cfi_rolling_radius_slope, exact with
+ *   a window) against central differences of the rolling radius in each
+ *   region, read inside it and 0.01 rad past its ends: step 1e-8 rad, whose
+ *   rounding (1e-16 of rho / 1e-8) and truncation away from the mean's
+ *   kinks (points within 1e-6 rad of one are skipped) are below 1e-6 of the
+ *   steepest slope, the bound.
  * - The raceway: continuous across psi_1 .. psi_4 with a window (the sink
  *   and the offset at psi_k +- 1e-12 rad differ by at most the bounded rate
  *   times the gap), where without one the offset's rate just inside psi_2
@@ -172,11 +179,7 @@ static void test_rate_is_bounded(void **state)
             if (fabs(fabs(x + a) - l) < 1e-6 || fabs(fabs(x - a) - l) < 1e-6)
                 continue; /* a tip within the stencil's reach of a window's end */
             double rate = (cfi_outline_mean(&c.g, x + h) - cfi_outline_mean(&c.g, x - h)) / (2 * h);
-            double theorem = (cfi_outline_at(&c.g, fmax(-l, fmin(l, x + a))) *
-                                  (fabs(x + a) <= l) -
-                              cfi_outline_at(&c.g, fmax(-l, fmin(l, x - a))) * (fabs(x - a) <= l)) /
-                             (2.0 * a);
-            assert_true(fabs(rate - theorem) < 1e-6 * b / a);
+            assert_true(fabs(rate - cfi_outline_mean_rate(&c.g, x)) < 1e-6 * b / a);
             steepest = fmax(steepest, fabs(rate));
         }
         assert_true(steepest <= b / (2.0 * a) * (1.0 + 1e-6));
@@ -245,6 +248,46 @@ static void test_raceway_continuous(void **state)
     cf_bearing_free(c.b);
 }
 
+/* The region r's slope at phi against a central difference of its rolling
+ * radius; whether the point was checked (not within 1e-6 rad of a kink of
+ * the mean, where a window's end meets a tip). */
+static int slope_checked(const cfi_recess *g, cf_region r, double phi, double bound)
+{
+    double d = phi - g->centre, h = 1e-8;
+    for (int s = -1; s <= 1; s += 2)
+        for (int t = -1; t <= 1; t += 2)
+            if (fabs(g->r_c * d + s * g->window - t * g->half_len) < 1e-6 * g->r_c)
+                return 0;
+    double diff = (cfi_raceway_in(g, phi + h, r).rolling_radius -
+                   cfi_raceway_in(g, phi - h, r).rolling_radius) / (2.0 * h);
+    assert_true(fabs(cfi_rolling_radius_slope(g, phi, r) - diff) <= 1e-6 * bound);
+    return 1;
+}
+
+static void test_slope_of_the_rolling_radius(void **state)
+{
+    (void)state;
+    for (int shape = CF_RECESS_ELLIPSE; shape <= CF_RECESS_TABLE; shape++) {
+        outline_case c = case_of(shape);
+        cfi_recess_set_window(&c.g, 2e-4);
+        const cfi_recess *g = &c.g;
+        /* the steepest slope: |e e' / rho| with e' at most the ramp's and
+         * the mean's rates together */
+        double e_max = g->w_d + g->half_wid, rho = sqrt(g->ball_r * g->ball_r - e_max * e_max);
+        double bound = e_max / rho * (g->w_d / (g->off[1] - g->off[0]) +
+                                      g->r_c * g->half_wid / (2.0 * g->window));
+        int checked = 0;
+        for (int r = CF_REGION_ENTRY; r <= CF_REGION_EXIT; r++) {
+            double lo = g->off[r - 1] - 0.01, hi = g->off[r] + 0.01;
+            for (int k = 0; k <= 400; k++)
+                checked += slope_checked(g, (cf_region)r, g->centre + lo + (hi - lo) * k / 400.0,
+                                         bound);
+        }
+        assert_true(checked > 1150);
+        cf_bearing_free(c.b);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -252,6 +295,7 @@ int main(void)
         cmocka_unit_test(test_rate_is_bounded),
         cmocka_unit_test(test_small_window_limit),
         cmocka_unit_test(test_raceway_continuous),
+        cmocka_unit_test(test_slope_of_the_rolling_radius),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -25,7 +25,9 @@
  *
  * And the model's end-of-step call (cfi_model_rhs_end), which shares one
  * solution of the balls among the right-hand side, the event functions and
- * the collision horizon, against the three called apart; and the settling
+ * the collision horizon, against the three called apart, and the ring's
+ * rows the samples take (cfi_model_ring_derivative) against the
+ * right-hand side's; and the settling
  * after a step read from the event values against the settling solved.
  */
 #include <string.h>
@@ -158,7 +160,7 @@ static void stick_to_slip_located(void **state)
  * pairs touching and stuck, contacts switching), the tilts free and
  * gravity on: bitwise what cfi_model_rhs, cfi_model_events and
  * cfi_model_horizon give one by one, under each ball model and traction
- * law. */
+ * law; and cfi_model_ring_derivative bitwise the ring's rows of it. */
 static void check_rhs_end(double ball_model, double traction)
 {
     cf_bearing *b = paper_bearing();
@@ -183,6 +185,9 @@ static void check_rhs_end(double ball_model, double traction)
         cfi_model_events(s->t, s->y, g[0], m);
         horizon[0] = cfi_model_horizon(s->t, s->y, m);
         cfi_model_rhs_end(s->t, s->y, f[1], g[1], &horizon[1], m);
+        assert_memory_equal(f[0], f[1], n * sizeof f[0][0]);
+        /* the ring's rows alone: the balls' rows of f[1] are left as they were */
+        cfi_model_ring_derivative(m, s->y, f[1]);
         assert_memory_equal(f[0], f[1], n * sizeof f[0][0]);
         assert_memory_equal(g[0], g[1], events * sizeof g[0][0]);
         assert_memory_equal(&horizon[0], &horizon[1], sizeof horizon[0]);

@@ -40,12 +40,15 @@
  * projected away rather than taken for a slip: every model's numbers moved
  * within its integration error (the fixed-angle model's rms a_x at the
  * defaults from 0.26 % to 0.09 % off the converged run), and every pin was
- * made anew.
+ * made anew; the spin model's solve then multiplied by 1/m and 1/I where it
+ * had divided, and the rolling radius's slope under a window became the
+ * mean's exact rate, which moved the last two pins again (by rounding, and
+ * by the central difference's 1e-9).
  */
 #define PINNED_FIXED_ANGLE UINT64_C(0x47ea350cef223c61)
 #define PINNED_GROOVE UINT64_C(0x2a50d80411be341d)
-#define PINNED_SPIN UINT64_C(0x9071838aebb9d68f)
-#define PINNED_DEFAULT UINT64_C(0xa245f0f0fe0ba5cc)
+#define PINNED_SPIN UINT64_C(0x1cfa582e7bca11c4)
+#define PINNED_DEFAULT UINT64_C(0xc862cc8b55d9866e)
 
 #if defined(__x86_64__) && defined(__SSE2_MATH__) && !defined(__FMA__) && \
     !defined(__FAST_MATH__) && defined(__GLIBC__)
