@@ -611,10 +611,13 @@ check "simulate --out into a missing directory leaves nothing" [ ! -e "$tmp/nodi
 # A failing simulation: explicit RK4 is stable for h omega below 2.8 only.
 # A 1e-4 kg ring on contacts of about 1e8 N/m (lib/sim/options.c's damping note)
 # rings at about 1e6 rad/s, so a 1e-5 s step (h omega ~ 10), undamped, must
-# blow up. The rows computed until then are kept, complete and on the grid.
+# blow up. Its events are not located: the steps cut at each contact's
+# opening would be short enough to be stable, and the ring's chatter would
+# then take some 1e-9 s a step instead of failing. The rows computed until
+# then are kept, complete and on the grid.
 failed_sim() {
     failed "at t = " simulate --duration 0.01 --integrator rk4 --set ring_mass=1e-4 \
-        --set damping=0 --set step=1e-5 --out "$csv/fail.csv" &&
+        --set damping=0 --set step=1e-5 --set locate_events=0 --out "$csv/fail.csv" &&
         grep -Eq '^cagefree: simulate: .+ at t = [0-9.e-]+ s$' "$tmp/err"
 }
 check "a failing simulation: status 1, one line with the time reached" failed_sim
@@ -694,7 +697,7 @@ else
         [ $(( $(od -An -tu2 -j8 -N2 "$npy/r.npy") + 10 )) -eq \
           $(( ($(od -An -tu2 -j8 -N2 "$npy/r.npy") + 10) / 64 * 64 )) ]
     failed "at t = " simulate --duration 0.01 --integrator rk4 --set ring_mass=1e-4 \
-        --set damping=0 --set step=1e-5 --out "$npy/fail.npy"
+        --set damping=0 --set step=1e-5 --set locate_events=0 --out "$npy/fail.npy"
     check "a failing simulation keeps its whole rows in FILE.npy, the count in its header" \
         npy_like "$npy/fail.npy" ""
     check "a failing simulation's FILE.npy holds fewer rows than the run" \

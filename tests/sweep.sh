@@ -318,9 +318,10 @@ check "its points out of range are CF_EDOM" \
 
 # RK4 is stable for h omega < 2.8 only: a 1e-4 kg ring on contacts of about
 # 1e8 N/m rings at about 1e6 rad/s, so a 1e-5 s step, undamped, must blow
-# up (cli.sh's failing simulation); 1 kg is the default ring.
+# up, its events not located (cli.sh's failing simulation says why); 1 kg is
+# the default ring.
 run sweep --param ring_mass --from 1e-4 --to 1 --steps 2 --integrator rk4 --set damping=0 \
-    --set step=1e-5 --duration 0.01 --out "$dir/blowup.csv"
+    --set step=1e-5 --set locate_events=0 --duration 0.01 --out "$dir/blowup.csv"
 failed_run_ok() {
     s=$(cell "$dir/blowup.csv" 0 status)
     t=$(cell "$dir/blowup.csv" 0 t_end_s)

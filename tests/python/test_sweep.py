@@ -73,10 +73,12 @@ class TestSweep(unittest.TestCase):
             self.assertEqual(list(rows["index"]), list(range(6)))
 
     def test_a_failed_point_and_the_zero_one_test(self):
-        # ring_mass 1e-4 kg under RK4 at a 1e-5 s step, undamped, blows up
-        # (tests/sweep.sh); 2 s at 3000 r/min give the 0-1 test its 100 points
+        # ring_mass 1e-4 kg under RK4 at a 1e-5 s step, undamped, its events
+        # not located, blows up (tests/sweep.sh); 2 s at 3000 r/min give the
+        # 0-1 test its 100 points
         rows = self.assert_same_rows({"ring_mass": (1e-4, 1.0, 2)}, 0.01,
-                                     {"integrator": 0, "damping": 0.0, "step": 1e-5})
+                                     {"integrator": 0, "damping": 0.0, "step": 1e-5,
+                                      "locate_events": 0.0})
         self.assertIn(rows[0]["status"], ("CF_ENONFINITE", "CF_ESTEPSIZE"))
         rows = self.assert_same_rows({"damage_width": (0.0003, 0.0003, 1)}, 2.0,
                                      {"shaft_speed": 314.1592653589793})
