@@ -306,9 +306,9 @@ static int update_pairs(cfi_model *m, const cfi_step_end *end, int *changed, dou
 
 /* Where ball j is after the step. A located boundary root decides, as a
  * located gap root does for a pair: the step ends at the crossing, and the
- * state there (integrated again up to it) can lie short of the boundary by
- * more than any rounding, since the angle's error is held only to its
- * tolerance (rtol |phi| of an unwrapped angle: some 5e-6 rad after a turn).
+ * boundary's own function has fired there, but the region read from the
+ * angle would need the angle past psi_k by more than the rounding of
+ * either, which a root within 1e-12 s of the crossing does not give.
  * The balls go round one way, so the last boundary passed names the region
  * (two fire at once only where they coincide, for w_d = 0). */
 static int region_after(const cfi_model *m, const cfi_step_end *end, int j, double phi)

@@ -819,32 +819,23 @@ static double locate(cfi_ode *o, void *ctx, double a, double b)
 }
 
 /*
- * Replace the trial step by one from (t0, y0) ending at t_star. With an RHS
- * whose switch happens at the event (through the context) the shorter step
- * is smooth and passes the error test. If it does not (an RHS that switches
- * on the state itself inside the step), the straddling step was accepted
- * all the same, so its dense value at t_star is within the tolerance already
- * granted; it is taken rather than searching for smaller steps at a switch.
+ * End the step at t_star, with the state the trial step's dense output
+ * gives there: the one the root was located on, so that the events have
+ * fired in it, and within the tolerance the trial step was accepted at (its
+ * right-hand side switches at the event through the context, so the trial
+ * step is smooth up to its end). SUNDIALS CVODE returns the interpolated
+ * state at a root, as DifferentialEquations.jl's callbacks do; integrating
+ * the step again up to t_star, as 1.2 first did, costs a step's evaluations
+ * and gives a state that may lie short of the root by its error.
  */
-static int cut(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double t_star)
+static void cut(cfi_ode *o, double t_star)
 {
-    double h = t_star - t0, err;
-    int st = attempt(o, f, ctx, t0, h, t_star, &err);
-    if (st)
-        return st;
-    if (err <= 1.0) {
-        build_dense(o, t0, h);
-        return CF_OK;
-    }
-    o->n_rejected++;
     eval_dense(o->r_new, o->n, (t_star - o->new_t0) / o->new_h, o->y1);
-    return CF_OK;
 }
 
 /* After the trial step to *t1: find the events, cut the step at the first,
  * and return how many fired (listed in o->fired). */
-static int handle_events(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double *t1,
-                         size_t *n_fired)
+static void handle_events(cfi_ode *o, void *ctx, double t0, double *t1, size_t *n_fired)
 {
     *n_fired = 0;
     if (o->rhs_end)
@@ -852,18 +843,15 @@ static int handle_events(cfi_ode *o, cfi_rhs f, void *ctx, double t0, double *t1
     else
         o->events(*t1, o->y1, o->g1, ctx);
     if (!any_crossed(o, o->g1))
-        return CF_OK;
+        return;
     double t_star = locate(o, ctx, t0, *t1);
     if (t_star < *t1) {
-        int st = cut(o, f, ctx, t0, t_star);
-        if (st)
-            return st;
+        cut(o, t_star);
         *t1 = t_star;
     }
     for (size_t k = 0; k < o->m; k++)
         if (crossed(o, k, o->g1[k]))
             o->fired[(*n_fired)++] = (cfi_root){k, -o->side[k]};
-    return CF_OK;
 }
 
 /* ---- the step ----------------------------------------------------------- */
@@ -927,11 +915,8 @@ int cfi_ode_step(cfi_ode *o, cfi_rhs f, void *ctx, double *t, double *y, double 
         return st;
     build_dense(o, t0, tr.h);
     size_t n_fired = 0;
-    if (o->m) {
-        st = handle_events(o, f, ctx, t0, &tr.t1, &n_fired);
-        if (st)
-            return st;
-    }
+    if (o->m)
+        handle_events(o, ctx, t0, &tr.t1, &n_fired);
     commit(o, t, y, &tr, n_fired);
     return CF_OK;
 }

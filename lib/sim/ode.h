@@ -14,8 +14,8 @@
  *  - tries steps from (t, y) until one is accepted, never passing t_end;
  *  - when m > 0 events are configured, compares the sign of each g_k at both
  *    ends of the accepted step; if some sign changed (in a wanted direction),
- *    finds the earliest root t* on the dense output and replaces the step by
- *    one from t that ends exactly at t*, then reports the events that fired;
+ *    finds the earliest root t* on the dense output and ends the step there,
+ *    with the dense output's state at t*, then reports the events that fired;
  *  - writes y and t only when it returns CF_OK. On any failure y and t are
  *    bitwise what they were, and so are the layer's caches (but ROS34PW2's
  *    J, below).
@@ -25,11 +25,11 @@
  * not crossed). Only wanted directions are located; a crossing in an
  * unwanted one just moves the side. The earliest root is bracketed on the
  * dense output to opts.t_tol and t* is the bracket's right end, so at t*
- * the events have fired. The step is then integrated again from t0 to t*;
- * that step is smooth when f switches through the context at the event,
- * and then passes the error test. If it fails the test anyway (f switching
- * on y itself inside the step), the dense value at t* is taken: the
- * straddling step was accepted, so its interpolant meets the tolerance.
+ * the events have fired. The step ends there with the dense value at t*:
+ * the state the root was located on, so the events have fired in it, and
+ * within the tolerance the trial step was accepted at, which f switching
+ * through the context at the event (never on y inside a step) keeps smooth
+ * up to its end; the step's dense output stays valid on [t0, t*].
  * After an event the FSAL stage is dropped, since f may change there. When
  * the caller changes y at an event (an impact), it should put y on the
  * surface (g_k = 0): a g_k exactly 0 at a (re)start takes the sign of g_k
@@ -212,8 +212,7 @@ typedef struct cfi_ode {
     /* outputs */
     size_t n_fired;    /* events that ended the last step, in o->fired */
     unsigned long n_accepted; /* steps returned with CF_OK */
-    unsigned long n_rejected; /* attempts that failed the error test, the
-                                 re-integration to an event included */
+    unsigned long n_rejected; /* attempts that failed the error test */
     unsigned long n_rhs;      /* calls of f, failed ones included, and the
                                  evaluations the Jacobian hook reports */
     unsigned long n_jac;      /* calls of the Jacobian hook */

@@ -589,30 +589,27 @@ static void test_event_direction_filter(void **state)
     check_sine_crossings(-1);
 }
 
-static void test_event_step_is_reintegrated(void **state)
+static void test_event_state_is_the_dense_value(void **state)
 {
     (void)state;
     unsigned long g_calls = 0;
     cfi_ode_opts p = with_events(y_minus_half, NULL);
     cfi_ode o;
     init_ok(&o, 1, CFI_ODE_DOPRI5, &p);
-    double t = 0.0, y[1] = {0.0}, t0, y0;
-    do {
-        t0 = t;
-        y0 = y[0];
+    double t = 0.0, y[1] = {0.0}, dense[1];
+    do
         assert_int_equal(cfi_ode_step(&o, cosine, &g_calls, &t, y, 10.0), CF_OK);
-    } while (!o.n_fired);
-    cfi_ode_free(&o);
-    /* y at the event is a Runge-Kutta step from (t0, y0) to t*, not the
-     * interpolated value: bitwise the step a fresh integrator takes there */
-    p = cfi_ode_default_opts();
-    p.h = t - t0;
-    init_ok(&o, 1, CFI_ODE_DOPRI5, &p);
-    double t2 = t0, y2[1] = {y0};
-    assert_int_equal(cfi_ode_step(&o, cosine, NULL, &t2, y2, t), CF_OK);
-    assert_int_equal(o.n_rejected, 0);
-    assert_memory_equal(&t2, &t, sizeof t);
-    assert_memory_equal(y2, y, sizeof y);
+    while (!o.n_fired);
+    /* y at the event is the step's dense output there, bitwise: the state
+     * the root was located on, so the event has fired in it */
+    assert_int_equal(cfi_ode_dense(&o, t, dense), CF_OK);
+    assert_memory_equal(dense, y, sizeof y);
+    assert_true(y[0] - 0.5 >= 0.0);
+    /* and y = sin t to the tolerance (rtol 1e-6 of y and atol 1e-9, a few
+     * times over for the global error of a few steps), with t* within
+     * 1e-12 s of pi/6 less that error over |y'| = cos(pi/6) */
+    assert_abs(y[0], sin(t), 1e-5);
+    assert_abs(t, PI / 6, 1e-5 / cos(PI / 6));
     cfi_ode_free(&o);
 }
 
@@ -751,8 +748,8 @@ static void test_stop_restores_bitwise(void **state)
     }
 }
 
-/* The step ending at the event y = 0.3 of y' = 1, failed on its last call
- * (the re-integration up to the event), leaves the state before that step. */
+/* The step ending at the event y = 0.3 of y' = 1, failed on its last call,
+ * leaves the state before that step. */
 static int counted_constant(double t, const double *y, double *dydt, void *ctx)
 {
     counted *c = ctx;
@@ -761,7 +758,7 @@ static int counted_constant(double t, const double *y, double *dydt, void *ctx)
     return constant_rate(t, y, dydt, NULL);
 }
 
-static void test_stop_in_event_cut_restores(void **state)
+static void test_stop_in_event_step_restores(void **state)
 {
     (void)state;
     cfi_ode_opts p = with_events(y_minus_03, NULL);
@@ -778,8 +775,8 @@ static void test_stop_in_event_cut_restores(void **state)
             c.stop_at = pass ? last_call : 0;
             int st = cfi_ode_step(&o, counted_constant, &c, &t, y, 1.0);
             if (pass == 0 && o.n_fired) {
-                /* the trial step and its re-integration to the event: 6 + 6 */
-                assert_int_equal(c.calls - calls_before, 12);
+                /* the trial step, cut at the event on its dense output: 6 */
+                assert_int_equal(c.calls - calls_before, 6);
                 last_call = c.calls; /* the event step's last call */
                 t_ref = t;
                 y_ref[0] = y[0];
@@ -1163,11 +1160,11 @@ int main(void)
         cmocka_unit_test(test_event_on_a_line),
         cmocka_unit_test(test_event_zero_at_start_does_not_fire),
         cmocka_unit_test(test_event_direction_filter),
-        cmocka_unit_test(test_event_step_is_reintegrated),
+        cmocka_unit_test(test_event_state_is_the_dense_value),
         cmocka_unit_test(test_bouncing_ball),
         cmocka_unit_test(test_discontinuous_rhs),
         cmocka_unit_test(test_stop_restores_bitwise),
-        cmocka_unit_test(test_stop_in_event_cut_restores),
+        cmocka_unit_test(test_stop_in_event_step_restores),
         cmocka_unit_test(test_rejection_restores_bitwise),
         cmocka_unit_test(test_step_below_h_min),
         cmocka_unit_test(test_nan_rhs),

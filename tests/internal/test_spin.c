@@ -39,26 +39,14 @@
 
 /*
  * The switch is a root of mu Q_k - |F_k|, bracketed to 1e-12 s on the
- * step's dense output; the step is then integrated again up to it, and
- * that state differs from the dense one by less than the step's error,
- * which the error test holds to sqrt(n) times each component's tolerance
- * at most (an RMS over n components of at most 1). F is of the size of
- * mu Q at the switch and moves with the state by rtol (1e-6) relatively,
- * within a few 1e-6: 2e-5 bounds it. Q ~ delta^(3/2) moves by 1.5 times the
- * approach's relative error, and the ring's position is held to atol
- * (1e-9 m) absolutely, which at an approach of some 2 um is 5e-4
- * relatively. So at the switch |F_k| / (mu Q_k) - 1 lies within
- * 2e-5 + 1.5 sqrt(n) atol / delta of 0 (the root has fired, so at or
- * above 0 on the dense output).
+ * step's dense output, and the step ends there with the dense output's
+ * state: the one on which the margin has crossed 0. So at the switch
+ * |F_k| / (mu Q_k) - 1 lies in [0, 1e-12 s times its rate], and the rate of
+ * a load that changes by all of itself within a step (0.1 ms) at the most is
+ * 1e4 /s: 1e-8, far above the rounding of the hand formula against the
+ * model's (some 1e-14).
  */
-#define SWITCH_REL 2e-5
-
-static double switch_tol(const cfi_model *m, double approach)
-{
-    double atol = 0.0;
-    assert_int_equal(cf_sim_option_default(CF_SIM_ATOL, &atol), CF_OK);
-    return SWITCH_REL + 1.5 * sqrt((double)m->state.size) * atol / approach;
-}
+#define SWITCH_TOL 1e-8
 
 typedef struct ball_at {
     double phi, v, omega, q_i, q_o, push; /* rad, m/s, rad/s, N, N, N */
@@ -142,8 +130,7 @@ static void stick_to_slip_located(void **state)
                 double excess = fabs(f[c]) / limit - 1.0;
                 worst = fmax(worst, fabs(excess));
                 checked++;
-                double tol = switch_tol(m, cfi_model_ball_contact(m, s->y, j).line.approach);
-                assert_true(excess >= -tol && excess <= tol);
+                assert_true(excess >= -SWITCH_TOL && excess <= SWITCH_TOL);
                 /* it slips against the force it could not get */
                 assert_int_equal(mode_of(m->grips[j], c), f[c] > 0.0 ? -1 : 1);
             }

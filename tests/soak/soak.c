@@ -12,7 +12,8 @@
  *   - the counters are consistent: the time is the record's end exactly;
  *     steps, rejections and right-hand sides never decrease; every attempt
  *     costs DOPRI5's 6 new stages, and at most a 7th where the first-same-
- *     as-last stage is dropped plus a re-integration per located event; the
+ *     as-last stage is dropped (a step cut at an event ends on its dense
+ *     output, at no cost); the
  *     collisions begun equal the callback's starts, at most N pairs touch at
  *     once, and the balls in the recess at the start plus the entries less
  *     the exits stay between 0 and N;
@@ -94,7 +95,7 @@ static int check(const counters *c, const counters *before, const tally *t, int 
         return fail(t_end, "the time is not the record's end");
     if (c->steps < before->steps || c->rejected < before->rejected || c->rhs < before->rhs)
         return fail(t_end, "a counter went down");
-    if (c->rhs < 6.0 * attempts || c->rhs > 7.0 * (attempts + c->events) + 1.0)
+    if (c->rhs < 6.0 * attempts || c->rhs > 7.0 * attempts + 1.0)
         return fail(t_end, "right-hand sides out of 6..7 per attempt");
     if (c->collisions != (double)t->starts)
         return fail(t_end, "collisions differ from the callback's starts");

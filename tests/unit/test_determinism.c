@@ -43,12 +43,14 @@
  * made anew; the spin model's solve then multiplied by 1/m and 1/I where it
  * had divided, and the rolling radius's slope under a window became the
  * mean's exact rate, which moved the last two pins again (by rounding, and
- * by the central difference's 1e-9).
+ * by the central difference's 1e-9); then a step cut at an event ended on
+ * its dense output, the state the root was located on, instead of being
+ * integrated again up to the root, which moved every pin.
  */
-#define PINNED_FIXED_ANGLE UINT64_C(0x47ea350cef223c61)
-#define PINNED_GROOVE UINT64_C(0x2a50d80411be341d)
-#define PINNED_SPIN UINT64_C(0x1cfa582e7bca11c4)
-#define PINNED_DEFAULT UINT64_C(0xc862cc8b55d9866e)
+#define PINNED_FIXED_ANGLE UINT64_C(0x5c353ebd5a25f770)
+#define PINNED_GROOVE UINT64_C(0x987fce049e992ef4)
+#define PINNED_SPIN UINT64_C(0x352e9201c7e6ddf8)
+#define PINNED_DEFAULT UINT64_C(0x679c97101b38b1c2)
 
 #if defined(__x86_64__) && defined(__SSE2_MATH__) && !defined(__FMA__) && \
     !defined(__FAST_MATH__) && defined(__GLIBC__)
