@@ -96,6 +96,11 @@ build/tests/test_number: tests/cli/test_number.c examples/cli/number.c examples/
 	@mkdir -p $(@D)
 	$(CC) $(APP_CFLAGS) -Iexamples/cli -o $@ $< examples/cli/number.c -lcmocka -lm
 
+build/tests/test_row_writer: tests/cli/test_row_writer.c examples/cli/row_writer.c \
+	    examples/cli/cli.h $(HEADERS)
+	@mkdir -p $(@D)
+	$(CC) $(APP_CFLAGS) -pthread -Iexamples/cli -o $@ $< examples/cli/row_writer.c -lcmocka
+
 # The paper's figures (not part of `all`: it takes minutes). Each
 # examples/figures/fig_X.c is one figure group, linked with figures.c, and
 # `make figures` runs every one with $(FIG_DIR) as its output directory

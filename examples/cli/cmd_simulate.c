@@ -3,8 +3,11 @@
  * (simulation.h), its ring samples streamed to a CSV file, its events to
  * another, and summarised on stdout.
  *
- * The recorder (recorder.c) hands each chunk of samples to the CSV as it is
- * recorded, and the progress line (progress.c) follows the chunks; the
+ * The recorder (recorder.c) hands each chunk of samples to the samples'
+ * writer as it is recorded, which prints it on a thread of its own while
+ * the next chunk is recorded (row_writer.c; in line with --balls, whose rows
+ * read the simulation), and the progress line (progress.c) follows the
+ * chunks; the
  * events go to their file from the library's callback as they are located.
  * Both files start with the run's settings (run_header.c). When the
  * simulation fails, or a SIGINT or SIGTERM stops it, the rows recorded so
@@ -82,12 +85,15 @@ typedef struct recording {
     int ball_status;  /* the first failure of cf_sim_ball */
     cli_measuring measure;
     cli_progress progress;
+    cli_row_writer *writer; /* writes the samples' file while the run goes on, or NULL */
 } recording;
 
+/* A write error in a file: the samples' file is the writer's to look at
+ * while it runs. */
 static int write_error(const recording *r)
 {
     for (int i = 0; i < N_FILES; i++)
-        if (r->csv[i] && r->csv[i]->errnum)
+        if (r->csv[i] && r->csv[i]->errnum && !(i == SAMPLES && r->writer))
             return 1;
     return 0;
 }
@@ -119,14 +125,32 @@ static void write_sample(recording *r, const double *buf, size_t k)
     cli_csv_row(r->csv[SAMPLES], row, n);
 }
 
-/* The recorder's sink: every sample a row, and with --balls (one sample a
- * call, the simulation standing at it) the balls' row; a write error in any
- * file stops the recording, and the commit reports it. */
+static size_t sample_width(const recording *r)
+{
+    return cli_measures(r->measure) ? CF_MEASURED_FIELDS : CF_SAMPLE_FIELDS;
+}
+
+/* Every sample of a chunk a row of the samples' file; non-zero on a write
+ * error. The writer's sink. */
+static int write_samples(void *user, const double *buf, size_t n)
+{
+    recording *r = user;
+    for (size_t k = 0; k < n; k++)
+        write_sample(r, buf, k);
+    return r->csv[SAMPLES]->errnum != 0;
+}
+
+/* The recorder's sink: every sample a row (through the writer, where there
+ * is one), and with --balls (one sample a call, the simulation standing at
+ * it) the balls' row; a write error in any file stops the recording, and
+ * the commit reports it. */
 static int write_rows(void *user, const double *buf, size_t n)
 {
     recording *r = user;
-    for (size_t k = 0; k < n && r->csv[SAMPLES]; k++)
-        write_sample(r, buf, k);
+    if (r->writer && cli_row_writer_put(r->writer, buf, n, sample_width(r)) != 0)
+        return 1;
+    if (!r->writer && r->csv[SAMPLES])
+        write_samples(r, buf, n);
     if (n == 1 && r->csv[BALLS] && r->ball_status == CF_OK)
         r->ball_status = cli_ball_row(r->csv[BALLS], r->sim, buf[0], r->balls, r->ball_row);
     if (r->ball_status != CF_OK)
@@ -359,7 +383,17 @@ static int simulate(const cli_args *args, cf_sim *sim, cli_out *out, cli_error *
                        cli_progress_wanted(args->given[SIM_QUIET], args->given[SIM_PROGRESS]));
     cli_summary sum;
     cli_recording how = {r.csv[BALLS] ? 1 : CLI_CHUNK, cli_measures(r.measure)};
+    /* the samples printed on a second core; with --balls each row waits for
+     * the simulation to stand at it, and without a thread they are printed
+     * in line */
+    if (r.csv[SAMPLES] && !r.csv[BALLS] &&
+        cli_row_writer_start(&r.writer, sample_width(&r), write_samples, &r) != CF_OK)
+        r.writer = NULL;
     status = cli_record(sim, r.duration, args->value[SIM_FS], how, write_rows, &r, &sum);
+    if (r.writer) {
+        cli_row_writer_finish(r.writer); /* a write error is the samples' file's, for the commit */
+        r.writer = NULL;
+    }
     if (status == CLI_STOPPED && r.ball_status != CF_OK)
         status = r.ball_status;
     free(r.ball_row);
