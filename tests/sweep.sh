@@ -334,9 +334,9 @@ check "the next point runs" [ "$(cell "$dir/blowup.csv" 1 status)" = 0 ]
 
 # A step limit that a point's run reaches marks the point CF_ESTOPPED (the
 # library's stop; a signal would abandon the sweep instead), and the next
-# point runs: 0.1 s of the default run takes some 1300 steps, more than 300
-# in a call and fewer than 10^6.
-run sweep --param step_limit --from 300 --to 1000000 --steps 2 --duration 0.1 \
+# point runs: 0.1 s of the default run takes some 1200 steps, some 120 in
+# each call of the CLI's (0.01 s), more than 50 and fewer than 10^6.
+run sweep --param step_limit --from 50 --to 1000000 --steps 2 --duration 0.1 \
     --out "$dir/limited.csv"
 check "a point stopped at the step limit is CF_ESTOPPED, the next runs" \
     [ "$(column "$dir/limited.csv" status | tr '\n' ' ')" = "CF_ESTOPPED 0 " ]

@@ -426,6 +426,10 @@ void cli_csv_row(cli_csv *csv, const double *values, int n);
 void cli_csv_text(cli_csv *csv, const char *text, size_t len);
 int cli_csv_commit(cli_csv *csv, cli_error *err);
 void cli_csv_discard(cli_csv *csv);
+/* What is written so far sent to the disk now (a file, not a stream), so
+ * that the commit's fsync has only what follows to wait for; for a thread
+ * that writes while the run goes on. A failure is the commit's to report. */
+void cli_csv_sync_ahead(cli_csv *csv);
 int cli_csv_where(cli_csv *csv, cli_error *err);
 void cli_summary_aside(const char *path, cli_out *out);
 int cli_npy_named(const char *path);

@@ -131,13 +131,23 @@ static size_t sample_width(const recording *r)
 }
 
 /* Every sample of a chunk a row of the samples' file; non-zero on a write
- * error. The writer's sink. */
+ * error. */
 static int write_samples(void *user, const double *buf, size_t n)
 {
     recording *r = user;
     for (size_t k = 0; k < n; k++)
         write_sample(r, buf, k);
     return r->csv[SAMPLES]->errnum != 0;
+}
+
+/* The writer's sink: the chunk's rows, sent on to the disk at once (the
+ * writer's thread waits for that, not the run). */
+static int write_samples_ahead(void *user, const double *buf, size_t n)
+{
+    recording *r = user;
+    int failed = write_samples(r, buf, n);
+    cli_csv_sync_ahead(r->csv[SAMPLES]);
+    return failed || r->csv[SAMPLES]->errnum != 0;
 }
 
 /* The recorder's sink: every sample a row (through the writer, where there
@@ -387,7 +397,7 @@ static int simulate(const cli_args *args, cf_sim *sim, cli_out *out, cli_error *
      * the simulation to stand at it, and without a thread they are printed
      * in line */
     if (r.csv[SAMPLES] && !r.csv[BALLS] &&
-        cli_row_writer_start(&r.writer, sample_width(&r), write_samples, &r) != CF_OK)
+        cli_row_writer_start(&r.writer, sample_width(&r), write_samples_ahead, &r) != CF_OK)
         r.writer = NULL;
     status = cli_record(sim, r.duration, args->value[SIM_FS], how, write_rows, &r, &sum);
     if (r.writer) {

@@ -158,6 +158,14 @@ static void note(cli_csv *csv, int failed)
         csv->errnum = errno ? errno : EIO;
 }
 
+void cli_csv_sync_ahead(cli_csv *csv)
+{
+    if (!csv->target || csv->errnum)
+        return;
+    note(csv, fflush(csv->file) != 0);
+    (void)fdatasync(fileno(csv->file)); /* the commit's fsync says if it failed */
+}
+
 /* Everything written reaches the disk before the name points at it; a
  * stream cannot be synced, and stdout stays open for main. */
 static int close_output(cli_csv *csv)

@@ -19,7 +19,11 @@
 
 #include "cli.h"
 
-#define CHUNK_SECONDS 0.05  /* simulated s per call: some 25 ms of work at the most */
+/* Simulated s per call: some 5 ms of work at 8000 r/min, so that an
+ * interrupt is answered that soon, and the samples' writer's last chunk,
+ * which cannot overlap the run, is as short (0.05 s made the CSV's share
+ * of the paper's run 3 % larger, docs/performance.md). */
+#define CHUNK_SECONDS 0.01
 #define ACCEL_FIELD 7 /* ax in a sample, followed by ay and az (simulation.h) */
 #define MEASURED_ACCEL_FIELD 12 /* hax in a measured sample, then hay, the sensor's */
 
