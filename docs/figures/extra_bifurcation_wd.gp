@@ -38,7 +38,7 @@ set ylabel 'smallest gap (mm)'
 set y2label 'collisions in the run'
 set y2tics
 set ytics nomirror
-set y2range [0:27.5]
+set y2range [0:26.4]
 set key top left
 plot 'extra_bifurcation_wd_n14_summary.csv' skip 1 using ($1*1000):($3*1e3) with linespoints pt 7 lw 1.5 title 'smallest gap', '' skip 1 using ($1*1000):2 axes x1y2 with linespoints pt 5 lw 1.5 dt 2 title 'collisions'
 set ytics mirror

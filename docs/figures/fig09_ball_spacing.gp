@@ -17,6 +17,6 @@ set key bottom right
 set offsets 0, 0, 0, graph 0.5
 set title 'N = 10: smallest gap of any pair 4.297 mm, 0 collisions in 0.7 s'
 plot 'fig08_balls_n10.csv' skip 1 using 1:($5*1e3) with lines lw 1.5 title 'balls 1-2', '' skip 1 using 1:($6*1e3) with lines lw 1.5 title 'balls 2-3', '' skip 1 using 1:($7*1e3) with lines lw 0.8 lc rgb 'gray40' title 'smallest of all pairs'
-set title 'N = 14: smallest gap of any pair 0.378 mm, 0 collisions in 0.7 s'
+set title 'N = 14: smallest gap of any pair 0.380 mm, 0 collisions in 0.7 s'
 plot 'fig08_balls_n14.csv' skip 1 using 1:($5*1e3) with lines lw 1.5 title 'balls 1-2', '' skip 1 using 1:($6*1e3) with lines lw 1.5 title 'balls 2-3', '' skip 1 using 1:($7*1e3) with lines lw 0.8 lc rgb 'gray40' title 'smallest of all pairs'
 unset multiplot

@@ -10,7 +10,7 @@ if (exists('svg')) {
 set datafile separator ','
 set grid
 set key box opaque
-set multiplot layout 2,1 title "Fig. 10: vertical acceleration of the inner ring, w_d = 0.10 mm, N = 10 (Table 1), 1800 r/min, 500 N\npeak |a_y| = 35.4 m/s^2 after 0.1 s; a ball crosses the damaged recess in 5.77 ms"
+set multiplot layout 2,1 title "Fig. 10: vertical acceleration of the inner ring, w_d = 0.10 mm, N = 10 (Table 1), 1800 r/min, 500 N\npeak |a_y| = 35.2 m/s^2 after 0.1 s; a ball crosses the damaged recess in 5.77 ms"
 set xlabel 'time (s)'
 set ylabel 'a_y (m/s^2)'
 set key top right
@@ -18,13 +18,13 @@ set title '(a) 0-0.7 s'
 set xrange [0:0.7]
 unset key
 plot 'fig10_accel.csv' skip 1 using 1:3 with lines lw 0.7 lc rgb '#3060b0' notitle
-set arrow from 0.452077964, graph 0 to 0.452077964, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.457843704, graph 0 to 0.457843704, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.460411418, graph 0 to 0.460411418, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.466177168, graph 0 to 0.466177168, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.468744879, graph 0 to 0.468744879, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.474510635, graph 0 to 0.474510635, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.477078197, graph 0 to 0.477078197, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.452078301, graph 0 to 0.452078301, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.457844108, graph 0 to 0.457844108, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.460411729, graph 0 to 0.460411729, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.466177535, graph 0 to 0.466177535, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.468745169, graph 0 to 0.468745169, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.474510977, graph 0 to 0.474510977, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.477078539, graph 0 to 0.477078539, graph 1 nohead dt 2 lc rgb '#e02020'
 set title '(b) enlarged 0.45-0.48 s'
 set xrange [0.45:0.48]
 set key top right

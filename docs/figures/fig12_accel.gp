@@ -18,14 +18,14 @@ set title '(a) 0-0.7 s'
 set xrange [0:0.7]
 unset key
 plot 'fig12_accel.csv' skip 1 using 1:3 with lines lw 0.7 lc rgb '#3060b0' notitle
-set arrow from 0.450183416, graph 0 to 0.450183416, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.452207305, graph 0 to 0.452207305, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.458516957, graph 0 to 0.458516957, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.460540768, graph 0 to 0.460540768, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.466850423, graph 0 to 0.466850423, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.468874413, graph 0 to 0.468874413, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.475184116, graph 0 to 0.475184116, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.477207582, graph 0 to 0.477207582, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.450185291, graph 0 to 0.450185291, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.45220882, graph 0 to 0.45220882, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.458518772, graph 0 to 0.458518772, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.460542267, graph 0 to 0.460542267, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.466852222, graph 0 to 0.466852222, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.468875715, graph 0 to 0.468875715, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.475185673, graph 0 to 0.475185673, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.477209049, graph 0 to 0.477209049, graph 1 nohead dt 2 lc rgb '#e02020'
 set title '(b) enlarged 0.45-0.48 s'
 set xrange [0.45:0.48]
 set key top right

@@ -10,7 +10,7 @@ if (exists('svg')) {
 set datafile separator ','
 set grid
 set key box opaque
-set multiplot layout 2,1 title "Fig. 12: vertical acceleration of the inner ring, w_d = 0.59 mm, N = 14 (the discussion of Fig. 12), 1800 r/min, 500 N\npeak |a_y| = 85.4 m/s^2 after 0.1 s; a ball crosses the damaged recess in 6.29 ms"
+set multiplot layout 2,1 title "Fig. 12: vertical acceleration of the inner ring, w_d = 0.59 mm, N = 14 (the discussion of Fig. 12), 1800 r/min, 500 N\npeak |a_y| = 85.8 m/s^2 after 0.1 s; a ball crosses the damaged recess in 6.29 ms"
 set xlabel 'time (s)'
 set ylabel 'a_y (m/s^2)'
 set key top right
@@ -18,16 +18,16 @@ set title '(a) 0-0.7 s'
 set xrange [0:0.7]
 unset key
 plot 'fig12_accel_n14.csv' skip 1 using 1:3 with lines lw 0.7 lc rgb '#3060b0' notitle
-set arrow from 0.453281779, graph 0 to 0.453281779, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.453615726, graph 0 to 0.453615726, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.459233966, graph 0 to 0.459233966, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.459568261, graph 0 to 0.459568261, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.465183777, graph 0 to 0.465183777, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.465520357, graph 0 to 0.465520357, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.471137043, graph 0 to 0.471137043, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.471470293, graph 0 to 0.471470293, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.477088388, graph 0 to 0.477088388, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.477423404, graph 0 to 0.477423404, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.45328332, graph 0 to 0.45328332, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.453617403, graph 0 to 0.453617403, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.4592357, graph 0 to 0.4592357, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.459570072, graph 0 to 0.459570072, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.465188176, graph 0 to 0.465188176, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.46552245, graph 0 to 0.46552245, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.471140549, graph 0 to 0.471140549, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.471474919, graph 0 to 0.471474919, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.477092793, graph 0 to 0.477092793, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.477427277, graph 0 to 0.477427277, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
 set title '(b) enlarged 0.45-0.48 s'
 set xrange [0.45:0.48]
 set key top right

@@ -21,10 +21,10 @@ set rmargin 4
 set grid noytics
 set key at graph 0.6, graph 0.98 right top horizontal font ',11'
 array scale[3]
-set ytics ('0' 0, '9.3' 1, '0' 1.5, '38.4' 2.5, '0' 3, '302.6' 4)
-scale[1] = 9.27412746
-scale[2] = 38.4438736
-scale[3] = 302.584657
+set ytics ('0' 0, '9.3' 1, '0' 1.5, '38.3' 2.5, '0' 3, '303.6' 4)
+scale[1] = 9.25335414
+scale[2] = 38.296059
+scale[3] = 303.556167
 unset arrow
 unset label
 set title '(a) w_d = 0.10 mm'
@@ -57,7 +57,7 @@ set label '' at 53.3327, 2.83 point pt 4 ps 1.2 lc rgb '#208020'
 set label '' at 800.006, 2.83 point pt 8 ps 1.2 lc rgb '#208020'
 set label '' at 309.08, 2.83 point pt 10 ps 1.2 lc rgb '#208020'
 set label '8000 r/min' at graph 0.005, first 3.85 left textcolor lt 3
-set label 'largest 302.6 m/s^2 at 1598 Hz = 3.00 BPFO' at graph 0.995, first 4.12 right
+set label 'largest 303.6 m/s^2 at 1598 Hz = 3.00 BPFO' at graph 0.995, first 4.12 right
 plot for [s=0:2] 'fig13_spectrum_wd010.csv' skip 1 using 1:($1 < 5 ? NaN : column(s + 2) / scale[s + 1] + s * 1.5) with lines lw 1 lc s + 1 notitle, \
       NaN with lines lw 2 lc rgb '#e02020' title 'BPFO and harmonics', \
       NaN with points pt 4 ps 1.2 lc rgb '#208020' title 'FTF', \
@@ -76,7 +76,7 @@ set label '' at 11.9999, -0.175 point pt 4 ps 1.2 lc rgb '#208020'
 set label '' at 180.001, -0.175 point pt 8 ps 1.2 lc rgb '#208020'
 set label '' at 69.543, -0.175 point pt 10 ps 1.2 lc rgb '#208020'
 set label '1800 r/min' at graph 0.005, first 0.85 left textcolor lt 1
-set label 'largest 6.8 m/s^2 at 1916 Hz = 15.97 BPFO' at graph 0.995, first 1.12 right
+set label 'largest 6.7 m/s^2 at 1916 Hz = 15.97 BPFO' at graph 0.995, first 1.12 right
 set arrow from 199.998, 1.2 to 199.998, 1.45 nohead lw 2 lc rgb '#e02020'
 set arrow from 399.995, 1.2 to 399.995, 1.45 nohead lw 2 lc rgb '#e02020'
 set arrow from 599.993, 1.2 to 599.993, 1.45 nohead lw 2 lc rgb '#e02020'
@@ -86,7 +86,7 @@ set label '' at 19.9998, 1.32 point pt 4 ps 1.2 lc rgb '#208020'
 set label '' at 300.002, 1.32 point pt 8 ps 1.2 lc rgb '#208020'
 set label '' at 115.905, 1.32 point pt 10 ps 1.2 lc rgb '#208020'
 set label '3000 r/min' at graph 0.005, first 2.35 left textcolor lt 2
-set label 'largest 28.6 m/s^2 at 1796 Hz = 8.98 BPFO' at graph 0.995, first 2.62 right
+set label 'largest 28.7 m/s^2 at 1796 Hz = 8.98 BPFO' at graph 0.995, first 2.62 right
 set arrow from 533.327, 2.7 to 533.327, 2.95 nohead lw 2 lc rgb '#e02020'
 set arrow from 1066.65, 2.7 to 1066.65, 2.95 nohead lw 2 lc rgb '#e02020'
 set arrow from 1599.98, 2.7 to 1599.98, 2.95 nohead lw 2 lc rgb '#e02020'
@@ -96,7 +96,7 @@ set label '' at 53.3327, 2.83 point pt 4 ps 1.2 lc rgb '#208020'
 set label '' at 800.006, 2.83 point pt 8 ps 1.2 lc rgb '#208020'
 set label '' at 309.08, 2.83 point pt 10 ps 1.2 lc rgb '#208020'
 set label '8000 r/min' at graph 0.005, first 3.85 left textcolor lt 3
-set label 'largest 264.6 m/s^2 at 1597 Hz = 2.99 BPFO' at graph 0.995, first 4.12 right
+set label 'largest 264.3 m/s^2 at 1597 Hz = 2.99 BPFO' at graph 0.995, first 4.12 right
 plot for [s=0:2] 'fig13_spectrum_wd030.csv' skip 1 using 1:($1 < 5 ? NaN : column(s + 2) / scale[s + 1] + s * 1.5) with lines lw 1 lc s + 1 notitle
 unset arrow
 unset label
@@ -120,7 +120,7 @@ set label '' at 19.9998, 1.32 point pt 4 ps 1.2 lc rgb '#208020'
 set label '' at 300.002, 1.32 point pt 8 ps 1.2 lc rgb '#208020'
 set label '' at 115.905, 1.32 point pt 10 ps 1.2 lc rgb '#208020'
 set label '3000 r/min' at graph 0.005, first 2.35 left textcolor lt 2
-set label 'largest 38.4 m/s^2 at 1396 Hz = 6.98 BPFO' at graph 0.995, first 2.62 right
+set label 'largest 38.3 m/s^2 at 1396 Hz = 6.98 BPFO' at graph 0.995, first 2.62 right
 set arrow from 533.327, 2.7 to 533.327, 2.95 nohead lw 2 lc rgb '#e02020'
 set arrow from 1066.65, 2.7 to 1066.65, 2.95 nohead lw 2 lc rgb '#e02020'
 set arrow from 1599.98, 2.7 to 1599.98, 2.95 nohead lw 2 lc rgb '#e02020'
@@ -130,6 +130,6 @@ set label '' at 53.3327, 2.83 point pt 4 ps 1.2 lc rgb '#208020'
 set label '' at 800.006, 2.83 point pt 8 ps 1.2 lc rgb '#208020'
 set label '' at 309.08, 2.83 point pt 10 ps 1.2 lc rgb '#208020'
 set label '8000 r/min' at graph 0.005, first 3.85 left textcolor lt 3
-set label 'largest 149.0 m/s^2 at 1596 Hz = 2.99 BPFO' at graph 0.995, first 4.12 right
+set label 'largest 147.0 m/s^2 at 1596 Hz = 2.99 BPFO' at graph 0.995, first 4.12 right
 plot for [s=0:2] 'fig13_spectrum_wd059.csv' skip 1 using 1:($1 < 5 ? NaN : column(s + 2) / scale[s + 1] + s * 1.5) with lines lw 1 lc s + 1 notitle
 unset multiplot

@@ -14,11 +14,11 @@ set multiplot layout 3,1 title 'Fig. 16: the sensor on the housing at 500 N agai
 set xlabel 'time after 0.2 s (s)'
 set ylabel 'sensor (m/s^2)'
 unset key
-set yrange [-56.2:56.2]
-set title '1800 r/min, F_r = 500 N: sensor rms 4.31, peak 17.55 m/s^2 (bare ring a_y rms 20.2; the paper measured 1.25-1.45 "mm/s^2")'
+set yrange [-55.5:55.5]
+set title '1800 r/min, F_r = 500 N: sensor rms 4.31, peak 17.54 m/s^2 (bare ring a_y rms 20.2; the paper measured 1.25-1.45 "mm/s^2")'
 plot 'fig15_16_traces.csv' skip 1 using 1:4 with lines lw 0.8 lc rgb '#3060b0'
-set title '3000 r/min, F_r = 500 N: sensor rms 9.97, peak 29.21 m/s^2 (bare ring a_y rms 52.3; the paper measured 1.55-1.75 "mm/s^2")'
+set title '3000 r/min, F_r = 500 N: sensor rms 9.97, peak 29.20 m/s^2 (bare ring a_y rms 52.3; the paper measured 1.55-1.75 "mm/s^2")'
 plot 'fig15_16_traces.csv' skip 1 using 1:5 with lines lw 0.8 lc rgb '#3060b0'
-set title '8000 r/min, F_r = 500 N: sensor rms 24.93, peak 51.06 m/s^2 (bare ring a_y rms 143.5; the paper measured 1.70-2.30 "mm/s^2")'
+set title '8000 r/min, F_r = 500 N: sensor rms 24.94, peak 50.47 m/s^2 (bare ring a_y rms 143.6; the paper measured 1.70-2.30 "mm/s^2")'
 plot 'fig15_16_traces.csv' skip 1 using 1:6 with lines lw 0.8 lc rgb '#3060b0'
 unset multiplot

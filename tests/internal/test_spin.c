@@ -283,7 +283,7 @@ static int own_root(const cf_sim *s, int j)
  * region, or where its load has vanished. A slip that the integrator's
  * drift alone left on a sticking contact (passing a kink of the rolling
  * radius's slope) is projected away instead; taken for a slip, it made
- * some 350 switches a second on their own, each undone within
+ * 79 of the 133 switches of the first 0.1 s on their own, each undone within
  * microseconds.
  */
 static void slips_only_where_friction_gives_out(void **state)

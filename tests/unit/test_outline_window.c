@@ -21,7 +21,7 @@
  * alone bounds the step), against a reference at rtol 1e-9 and max_step
  * 0.5 us, with the window and read at a point. The bound, 1e-3 of V_1
  * (1.7 mm/s), is the last digit of the recess speeds the docs quote
- * (0.949 V_1); measured: 2.0e-4 and 1.9e-4 with the window, 3.0e-4 and
+ * (0.949 V_1); measured: 2.1e-4 and 1.7e-4 with the window, 3.0e-4 and
  * 3.0e-4 at a point. The reference's own error, by the same comparison
  * against one at rtol 1e-10 and max_step 0.2 us, is below 1e-5 of V_1.
  */

@@ -507,10 +507,10 @@ static void test_rk4_order(void **state)
  * about 1e-8 the step is held by the stability of the loaded balls'
  * traction (time constant m v_s / (mu Q), some 6 us), not by accuracy, so
  * the error is already far below what the tolerance allows and a tighter
- * one gains less (measured 2.7e-12 m at 1e-6, 5.2e-13 m at 1e-8); from there
+ * one gains less (measured 6.1e-12 m at 1e-6, 3.3e-12 m at 1e-8); from there
  * accuracy sets the step, and a hundredfold tightening of a 5th-order
  * method whose error is proportional to its tolerance gains about a
- * hundredfold: at least tenfold is asserted (measured: 37). Each
+ * hundredfold: at least tenfold is asserted (measured: 72). Each
  * tightening must gain something. docs/model.md. */
 static void test_dopri5_tolerance(void **state)
 {
