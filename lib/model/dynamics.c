@@ -170,6 +170,14 @@ static cfi_raceway raceway_of(const cfi_model *d, int j, double phi)
     return cfi_raceway_quick(&d->recess, phi, (cf_region)d->regions[j]);
 }
 
+/* d rho / d phi under raceway r at phi: rho' = -e e' / rho vanishes with
+ * the edge offset e, so a ball on the groove costs nothing; one the
+ * outline's window reaches there has its slope, whatever its region. */
+static double rolling_radius_slope(const cfi_model *d, const cfi_raceway *r, double phi)
+{
+    return r->offset == 0.0 ? 0.0 : cfi_rolling_radius_slope(&d->recess, phi, r->region);
+}
+
 cfi_ball_contact cfi_model_ball_contact(const cfi_model *d, const double *y, int j)
 {
     double pose[CFI_POSE], phi = y[d->state.ball_angle + j];
@@ -467,10 +475,7 @@ static cfi_spin_ball spin_ball_of(const cfi_model *d, const per_eval *e,
     b.arm[1] = -rho;
     race_slips(d, rho, v, w, b.slip, &b.surface);
     b.drift[0] = 0.0;
-    b.drift[1] = c->raceway.region == CF_REGION_CONVENTIONAL
-                     ? 0.0
-                     : -cfi_rolling_radius_slope(&d->recess, phi, c->raceway.region) * v *
-                           e->per_pitch * w;
+    b.drift[1] = -rolling_radius_slope(d, &c->raceway, phi) * v * e->per_pitch * w;
     b.push = d->ball_mass * push + pull;
     b.twist = twist;
     return b;
@@ -959,9 +964,7 @@ double cfi_rolling_speed_at(const cfi_model *d, int j, double phi, double *slope
 {
     cfi_raceway r = raceway_of(d, j, phi);
     double per_r = d->rolling_speed / d->ball_r;
-    *slope = r.region == CF_REGION_CONVENTIONAL
-                 ? 0.0
-                 : per_r * cfi_rolling_radius_slope(&d->recess, phi, r.region);
+    *slope = per_r * rolling_radius_slope(d, &r, phi);
     return per_r * r.rolling_radius;
 }
 

@@ -21,7 +21,9 @@
  * own tests check it), Q_o = Q_i + m v^2 / r_m - m g sin(phi).
  *
  * Then, at the defaults, that a sticking contact begins to slip only where
- * its friction gives out, never on the integrator's drift alone.
+ * its friction gives out, never on the integrator's drift alone; and that
+ * sticking holds the slip's rate at 0 wherever a ball stands, on the part
+ * of the groove the outline's window reaches included.
  *
  * And the model's end-of-step call (cfi_model_rhs_end), which shares one
  * solution of the balls among the right-hand side, the event functions and
@@ -319,6 +321,75 @@ static void slips_only_where_friction_gives_out(void **state)
     cf_bearing_free(b);
 }
 
+/* The slip rate of ball 0's outer contact under both contacts sticking at
+ * angle phi, rolling (both slips 0), from the right-hand side: v' - rho w'
+ * - rho'(phi) phi' w, rho' by a central difference of the raceway the ball
+ * is held in (step 1e-7 rad). */
+static double outer_slip_rate(fixture *f, double *y, double phi)
+{
+    cfi_model *m = &f->m;
+    const cfi_state_layout *L = &m->state;
+    double dydt[STATE_MAX], h = 1e-7;
+    cfi_raceway r = cfi_raceway_at(&m->recess, phi);
+    f->regions[0] = r.region;
+    double rho = r.rolling_radius, w = m->inner_speed / (m->ball_r + rho);
+    y[L->ball_angle] = phi;
+    y[L->ball_speed] = rho * w;
+    y[L->ball_spin] = w;
+    assert_int_equal(cfi_model_rhs(0.0, y, dydt, m), 0);
+    double slope = (cfi_raceway_in(&m->recess, phi + h, r.region).rolling_radius -
+                    cfi_raceway_in(&m->recess, phi - h, r.region).rolling_radius) /
+                   (2.0 * h);
+    return dydt[L->ball_speed] - rho * dydt[L->ball_spin] - slope * dydt[L->ball_angle] * w;
+}
+
+static int setup_spin(void **state)
+{
+    int rc = fixture_setup(state, CF_CONTACT_GROOVE);
+    fixture *f = *state;
+    f->opt[CF_SIM_BALL_MODEL] = CF_BALL_MODEL_SPIN;
+    fixture_build(f);
+    return rc;
+}
+
+/*
+ * Sticking holds both slips' rates at 0 wherever a ball stands: across the
+ * recess of a damage narrower than the outline's window (w_d = 0.05 mm
+ * against a = 0.2 mm), whose mean then reaches past psi_1 and psi_4 onto
+ * the groove, where the rolling radius varies in the conventional region
+ * too. The ring is shifted 8 um towards the recess so that ball 0 is
+ * loaded. The residue is rounding: the terms are of some 100 m/s^2, and
+ * the central difference's rounding, 1e-16 rho / 1e-7 rad times phi' w
+ * (some 2e4 /s^2), is 2e-7 m/s^2; 1e-3 m/s^2 is allowed, where leaving out
+ * rho' phi' w on the groove (as 1.2 first did) erred by up to 15 m/s^2.
+ */
+static void stick_holds_the_slip_rate(void **state)
+{
+    fixture *f = *state;
+    assert_int_equal(cf_bearing_set(f->b, CF_PARAM_DAMAGE_WIDTH, 5e-5), CF_OK);
+    fixture_build(f);
+    cfi_model *m = &f->m;
+    const cfi_state_layout *L = &m->state;
+    double y[STATE_MAX] = {0}, c = m->recess.centre, worst = 0.0;
+    assert_int_equal(cfi_model_start(m, y, 0), CF_OK);
+    y[L->ring_pos] = 8e-6 * cos(c);
+    y[L->ring_pos + 1] = 8e-6 * sin(c);
+    for (int j = 0; j < m->n; j++)
+        m->grips[j] = (cfi_grip){0, 0};
+    double lo = m->recess.off[0] - m->recess.reach - 2e-3, hi = m->recess.off[3] + 2e-3;
+    int on_reached_groove = 0;
+    for (int k = 0; k <= 4000; k++) {
+        double phi = c + lo + (hi - lo) * k / 4000.0;
+        worst = fmax(worst, fabs(outer_slip_rate(f, y, phi)));
+        cfi_raceway r = cfi_raceway_at(&m->recess, phi);
+        on_reached_groove += r.region == CF_REGION_CONVENTIONAL && r.offset > 0.0;
+    }
+    print_message("sticking slip rate within %.2g m/s^2 across the recess, %d points on the "
+                  "groove the window reaches\n", worst, on_reached_groove);
+    assert_true(on_reached_groove > 10);
+    assert_true(worst <= 1e-3);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -326,6 +397,7 @@ int main(void)
         cmocka_unit_test(rhs_end_is_the_three_calls),
         cmocka_unit_test(settling_by_margins),
         cmocka_unit_test(slips_only_where_friction_gives_out),
+        cmocka_unit_test_setup_teardown(stick_holds_the_slip_rate, setup_spin, fixture_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
