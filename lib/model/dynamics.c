@@ -217,14 +217,13 @@ double cfi_pair_force(const cfi_model *d, double gap)
     return gap < 0.0 ? d->k_bb * (-gap) * sqrt(-gap) : 0.0;
 }
 
-/* The quotients the per-ball terms need, formed once per evaluation: five
- * divisions per ball, each on the way to the next, cost as much as all the
- * rest of a ball's arithmetic. */
+/* The quotients the per-ball terms need, formed once per evaluation (1/m
+ * once per build, in the model): five divisions per ball, each on the way
+ * to the next, cost as much as all the rest of a ball's arithmetic. */
 typedef struct per_eval {
     double v1_per_r;       /* V_1 / R, 1/s */
     double per_pitch;      /* 1 / r_m, 1/m */
     double per_slip;       /* 1 / v_s, s/m */
-    double per_ball_mass;  /* 1/kg */
     double centrifugal;    /* m / r_m, kg/m */
 } per_eval;
 
@@ -234,7 +233,6 @@ static per_eval per_eval_of(const cfi_model *d)
     e.v1_per_r = d->rolling_speed / d->ball_r;
     e.per_pitch = 1.0 / d->pitch_r;
     e.per_slip = 1.0 / d->slip_speed;
-    e.per_ball_mass = 1.0 / d->ball_mass;
     e.centrifugal = d->ball_mass / d->pitch_r;
     return e;
 }
@@ -333,9 +331,9 @@ static double pair_twist(const cfi_model *d, const double *y, int j, double forc
  * (into normal, n) and the friction's torques (into twist); eq 2.9's load
  * on the ring acts along the trailing ball's contact line, found again for
  * the few balls that touch rather than kept for all. */
-static void add_pair_forces(const cfi_model *d, const per_eval *e, const half_angle *h,
-                            const double *y, const double *pose, double *accel,
-                            double *normal, double *twist, double f[CFI_POSE])
+static void add_pair_forces(const cfi_model *d, const half_angle *h, const double *y,
+                            const double *pose, double *accel, double *normal, double *twist,
+                            double f[CFI_POSE])
 {
     const double *phi = y + d->state.ball_angle, *speed = y + d->state.ball_speed;
     for (int j = 0; j < d->n; j++) {
@@ -349,8 +347,8 @@ static void add_pair_forces(const cfi_model *d, const per_eval *e, const half_an
          * spin model takes the force's part along each ball's orbit, the
          * chord's cos(dphi / 2), so that the contact is conservative */
         double along = twist ? force * along_orbit(ahead_of(d, h, j), h[j]) : force;
-        accel[j] -= along * e->per_ball_mass;
-        accel[ahead] += along * e->per_ball_mass;
+        accel[j] -= along * d->per_mass;
+        accel[ahead] += along * d->per_mass;
         if (twist) {
             double t = pair_twist(d, y, j, force);
             twist[j] += t;
@@ -419,9 +417,9 @@ static CFI_INLINE double orbital_ball(const cfi_model *d, const per_eval *e, int
     push_ring(d, h, c.line.normal, c.force, f);
     double accel =
         traction(d, e, c.force, c.outer_load, c.raceway.rolling_radius, speed, lift) *
-        e->per_ball_mass;
+        d->per_mass;
     if (pull != 0.0)
-        accel += pull * e->per_ball_mass;
+        accel += pull * d->per_mass;
     return accel;
 }
 
@@ -439,7 +437,7 @@ static void orbital_balls(const cfi_model *d, const per_eval *e, const half_angl
         accel[j] = orbital_ball(d, e, j, h[j], phi[j], speed[j], pose, f, read ? &read[j] : NULL);
         dydt[L->ball_angle + j] = speed[j] * e->per_pitch;
     }
-    add_pair_forces(d, e, h, y, pose, accel, NULL, NULL, f);
+    add_pair_forces(d, h, y, pose, accel, NULL, NULL, f);
     if (d->ball_model == CF_BALL_MODEL_PAPER)
         carry_free_balls(d, e, y, dydt);
 }
@@ -526,7 +524,7 @@ static void spin_problems(const cfi_model *d, const per_eval *e, const half_angl
     double push[CFI_MAX_BALLS], twist[CFI_MAX_BALLS];
     memset(push, 0, (size_t)d->n * sizeof *push);
     memset(twist, 0, (size_t)d->n * sizeof *twist);
-    add_pair_forces(d, e, h, y, pose, push, normal, twist, f);
+    add_pair_forces(d, h, y, pose, push, normal, twist, f);
     for (int j = 0; j < d->n; j++)
         b[j] = spin_problem(d, e, j, h[j], phi[j], speed[j], w[j], push[j], twist[j], pose, f,
                             read ? &read[j] : NULL);
@@ -643,13 +641,12 @@ void cfi_model_ring_rates(const cfi_model *d, const double *y, const double f[CF
  * rolls into the load zone or out of the recess), and gravity; m/s^2.
  * Its neighbours' pushes act only while they touch, where the horizon is
  * the contact floor anyway. */
-static double traction_bound(const cfi_model *d, const per_eval *e,
-                             const contact_reading *read)
+static double traction_bound(const cfi_model *d, const contact_reading *read)
 {
     double most = 0.0;
     for (int j = 0; j < d->n; j++)
         most = fmax(most, read[j].pressing);
-    return 2.0 * d->mu * most * e->per_ball_mass + d->gravity;
+    return 2.0 * d->mu * most * d->per_mass + d->gravity;
 }
 
 /* The earliest a gap g (m) can close at the closing speed c (m/s, negative
@@ -679,8 +676,7 @@ static double horizon_of(const cfi_model *d, const half_angle *h, const double *
 {
     const double *speed = y + d->state.ball_speed;
     double earliest = INFINITY;
-    per_eval e = per_eval_of(d);
-    double a = 2.0 * traction_bound(d, &e, read);
+    double a = 2.0 * traction_bound(d, read);
     for (int j = 0; j < d->n && earliest > 0.0; j++) {
         int ahead = (j + 1) % d->n;
         double tc = d->pairs[j].touching ? 0.0
@@ -767,15 +763,14 @@ static void ring_forces(const cfi_model *d, const half_angle *h, const double *y
 {
     const double *phi = y + d->state.ball_angle, *speed = y + d->state.ball_speed;
     double unused[CFI_MAX_BALLS] = {0}; /* the balls' accelerations */
-    per_eval e = per_eval_of(d);
     if (d->state.spins)
-        add_pair_forces(d, &e, h, y, pose, unused, NULL, NULL, f);
+        add_pair_forces(d, h, y, pose, unused, NULL, NULL, f);
     for (int j = 0; j < d->n; j++) {
         cfi_ball_contact c = contact_on(d, pose, raceway_of(d, j, phi[j]), h[j], speed[j], NULL);
         push_ring(d, h[j], c.line.normal, c.force, f);
     }
     if (!d->state.spins)
-        add_pair_forces(d, &e, h, y, pose, unused, NULL, NULL, f);
+        add_pair_forces(d, h, y, pose, unused, NULL, NULL, f);
 }
 
 void cfi_model_ring_derivative(const cfi_model *d, const double *y, double *dydt)

@@ -69,9 +69,9 @@ typedef struct cfi_model {
     double gravity;          /* along -y, m/s^2 */
     double inner_speed;      /* U_i, the inner ring's surface speed at the contact, m/s */
     double ball_inertia;     /* (2/5) m R^2, kg m^2 */
-    double per_mass, per_inertia; /* 1/m and 1/I, 1/kg and 1/(kg m^2): the spin
-                                   * model's solves multiply, as the hot path's
-                                   * divisions would cost more than the rest */
+    double per_mass, per_inertia; /* 1/m and 1/I, 1/kg and 1/(kg m^2), formed
+                                   * once: the right-hand side multiplies by them,
+                                   * as its divisions would cost more than the rest */
     double contact_floor;    /* half the shortest ball-ball contact (eq 2.7 at the
                               * fastest approach two balls can have), s */
     cfi_pair *pairs;         /* n, owned by the caller */

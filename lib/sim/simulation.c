@@ -230,9 +230,11 @@ int cf_sim_ball(const cf_sim *s, int ball, cf_ball_quantity q, double *value)
     case CF_BALL_GAP:
         *value = cfi_pair_gap(&s->model, y, ball);
         return CF_OK;
-    case CF_BALL_FORCE:
-        *value = s->started ? cfi_model_ball_contact(&s->model, y, ball).force : 0.0;
+    case CF_BALL_FORCE: {
+        cfi_model m = cfi_sim_model_now(s);
+        *value = s->started ? cfi_model_ball_contact(&m, y, ball).force : 0.0;
         return CF_OK;
+    }
     case CF_BALL_SPIN: /* without a spin state, rolling on the outer race */
         if (L->spins && s->started)
             *value = y[L->ball_spin + ball];
@@ -241,11 +243,7 @@ int cf_sim_ball(const cf_sim *s, int ball, cf_ball_quantity q, double *value)
                      cfi_raceway_at(&s->model.recess, phi).rolling_radius;
         return CF_OK;
     case CF_BALL_REGION:
-        /* the model's record belongs to the end of the last step; inside
-         * it, the record from before its end holds */
-        *value = !s->started      ? 0.0
-                 : s->now < s->t ? (double)s->regions_before[ball]
-                                 : (double)s->model.regions[ball];
+        *value = s->started ? (double)cfi_sim_model_now(s).regions[ball] : 0.0;
         return CF_OK;
     default:
         return CF_EINVAL;
@@ -260,7 +258,7 @@ int cf_sim_ring(const cf_sim *s, double out[9])
     double deriv[CFI_STATE_MAX];
     const cfi_state_layout *L = &s->model.state;
     if (s->started) {
-        cfi_model m = s->now < s->t ? cfi_sim_model_inside(s) : s->model;
+        cfi_model m = cfi_sim_model_now(s);
         cfi_sim_sample(&m, s->now, cfi_sim_state_now(s), deriv, row);
     } else {
         memcpy(row + 1, s->y + L->ring_pos, 3 * sizeof *row);

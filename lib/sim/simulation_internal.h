@@ -63,6 +63,14 @@ static inline const double *cfi_sim_state_now(const cf_sim *s)
  * end, so that they do not depend on where a call ended. */
 cfi_model cfi_sim_model_inside(const cf_sim *s);
 
+/* The model at the caller's time: cfi_sim_model_inside's while that time
+ * lies inside the last step, the model's own at its end. What the getters
+ * read the state at `now` under. */
+static inline cfi_model cfi_sim_model_now(const cf_sim *s)
+{
+    return s->now < s->t ? cfi_sim_model_inside(s) : s->model;
+}
+
 /* One sample of the ring of model m at (t, y): time, displacement,
  * velocity and the acceleration the right-hand side gives (deriv is
  * scratch of the state's size). */
