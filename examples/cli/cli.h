@@ -327,13 +327,13 @@ typedef int (*cli_sink)(void *user, const double *samples, size_t n);
 /* A sink run on a thread of its own (row_writer.c): each chunk put is
  * copied and handed to the sink there, in order, one at a time, while the
  * caller goes on; a put waits while the chunk before it is still
- * unclaimed. width: doubles a sample. A put or the finish returns non-zero
+ * unclaimed. width: doubles a sample, CLI_CHUNK samples a chunk at most. A put or the finish returns non-zero
  * once the sink has asked to stop (the chunks after it are not written);
  * the finish writes what was put and ends the thread. The sink must not
  * read the simulation, which goes on meanwhile. */
 typedef struct cli_row_writer cli_row_writer;
 int cli_row_writer_start(cli_row_writer **w, size_t width, cli_sink sink, void *user);
-int cli_row_writer_put(cli_row_writer *w, const double *samples, size_t n, size_t width);
+int cli_row_writer_put(cli_row_writer *w, const double *samples, size_t n);
 int cli_row_writer_finish(cli_row_writer *w);
 /* Samples per cf_sim_record call: CLI_CHUNK, or 1 for a sink that reads
  * the simulation's state at each sample (the simulation then stands at

@@ -7,8 +7,8 @@
  * writer as it is recorded, which prints it on a thread of its own while
  * the next chunk is recorded (row_writer.c; in line with --balls, whose rows
  * read the simulation), and the progress line (progress.c) follows the
- * chunks; the
- * events go to their file from the library's callback as they are located.
+ * chunks; the events go to their file from the library's callback as they
+ * are located.
  * Both files start with the run's settings (run_header.c). When the
  * simulation fails, or a SIGINT or SIGTERM stops it, the rows recorded so
  * far are valid samples: the files keep them and are completed, stdout
@@ -125,11 +125,6 @@ static void write_sample(recording *r, const double *buf, size_t k)
     cli_csv_row(r->csv[SAMPLES], row, n);
 }
 
-static size_t sample_width(const recording *r)
-{
-    return cli_measures(r->measure) ? CF_MEASURED_FIELDS : CF_SAMPLE_FIELDS;
-}
-
 /* Every sample of a chunk a row of the samples' file; non-zero on a write
  * error. */
 static int write_samples(void *user, const double *buf, size_t n)
@@ -145,9 +140,9 @@ static int write_samples(void *user, const double *buf, size_t n)
 static int write_samples_ahead(void *user, const double *buf, size_t n)
 {
     recording *r = user;
-    int failed = write_samples(r, buf, n);
+    write_samples(r, buf, n);
     cli_csv_sync_ahead(r->csv[SAMPLES]);
-    return failed || r->csv[SAMPLES]->errnum != 0;
+    return r->csv[SAMPLES]->errnum != 0;
 }
 
 /* The recorder's sink: every sample a row (through the writer, where there
@@ -157,7 +152,7 @@ static int write_samples_ahead(void *user, const double *buf, size_t n)
 static int write_rows(void *user, const double *buf, size_t n)
 {
     recording *r = user;
-    if (r->writer && cli_row_writer_put(r->writer, buf, n, sample_width(r)) != 0)
+    if (r->writer && cli_row_writer_put(r->writer, buf, n) != 0)
         return 1;
     if (!r->writer && r->csv[SAMPLES])
         write_samples(r, buf, n);
@@ -396,8 +391,9 @@ static int simulate(const cli_args *args, cf_sim *sim, cli_out *out, cli_error *
     /* the samples printed on a second core; with --balls each row waits for
      * the simulation to stand at it, and without a thread they are printed
      * in line */
+    size_t width = how.measured ? CF_MEASURED_FIELDS : CF_SAMPLE_FIELDS;
     if (r.csv[SAMPLES] && !r.csv[BALLS] &&
-        cli_row_writer_start(&r.writer, sample_width(&r), write_samples_ahead, &r) != CF_OK)
+        cli_row_writer_start(&r.writer, width, write_samples_ahead, &r) != CF_OK)
         r.writer = NULL;
     status = cli_record(sim, r.duration, args->value[SIM_FS], how, write_rows, &r, &sum);
     if (r.writer) {

@@ -18,6 +18,7 @@ struct cli_row_writer {
     pthread_cond_t changed; /* a chunk was handed over or taken, or the end */
     cli_sink sink;
     void *user;
+    size_t width;        /* doubles a sample */
     double *slot, *work; /* the chunk handed over, and the one being written */
     size_t slot_rows, work_rows;
     int pending; /* the slot holds a chunk not yet taken */
@@ -59,7 +60,7 @@ int cli_row_writer_start(cli_row_writer **out, size_t width, cli_sink sink, void
         free(bufs);
         return CF_ENOMEM;
     }
-    *w = (cli_row_writer){.sink = sink, .user = user, .slot = bufs,
+    *w = (cli_row_writer){.sink = sink, .user = user, .width = width, .slot = bufs,
                           .work = bufs + CLI_CHUNK * width};
     pthread_mutex_init(&w->lock, NULL);
     pthread_cond_init(&w->changed, NULL);
@@ -74,14 +75,14 @@ int cli_row_writer_start(cli_row_writer **out, size_t width, cli_sink sink, void
     return CF_OK;
 }
 
-int cli_row_writer_put(cli_row_writer *w, const double *samples, size_t n, size_t width)
+int cli_row_writer_put(cli_row_writer *w, const double *samples, size_t n)
 {
     pthread_mutex_lock(&w->lock);
     while (w->pending && !w->failed)
         pthread_cond_wait(&w->changed, &w->lock);
     int failed = w->failed;
     if (!failed) {
-        memcpy(w->slot, samples, n * width * sizeof *samples);
+        memcpy(w->slot, samples, n * w->width * sizeof *samples);
         w->slot_rows = n;
         w->pending = 1;
         pthread_cond_broadcast(&w->changed);

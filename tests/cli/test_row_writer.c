@@ -57,7 +57,7 @@ static int put_all(seen *s, int *refused)
     for (int c = 0; c < CHUNKS; c++) {
         size_t rows = 1 + (size_t)(c * 977) % CLI_CHUNK;
         fill(buf, c, rows);
-        if (cli_row_writer_put(w, buf, rows, WIDTH) != 0 && *refused < 0)
+        if (cli_row_writer_put(w, buf, rows) != 0 && *refused < 0)
             *refused = c;
         memset(buf, 0, sizeof buf);
     }
