@@ -10,7 +10,7 @@ if (exists('svg')) {
 set datafile separator ','
 set grid
 set key box opaque
-set multiplot layout 1,3 title "Fig. 6: phase portraits of the inner ring, Table 1 bearing (N = 10), w_d = 0.10 mm, 1800 r/min, 500 N\n0-1 test: K_x = -0.19, K_y = -0.68 on the section (300 points); K_x = 0.05, K_y = -0.01 on 4 s of displacement resampled coarsely, 0.13, 0.09 on its periodic control"
+set multiplot layout 1,3 title "Fig. 6: phase portraits of the inner ring, Table 1 bearing (N = 10), w_d = 0.10 mm, 1800 r/min, 500 N\n0-1 test: K_x = -0.19, K_y = -0.67 on the section (300 points); K_x = 0.05, K_y = -0.01 on 4 s of displacement resampled coarsely, 0.13, 0.10 on its periodic control"
 set key bottom left font ',10'
 set title '(a) x direction'
 set offsets 0, 0, 0, graph 0.3

@@ -18,13 +18,13 @@ set title '(a) 0-0.7 s'
 set xrange [0:0.7]
 unset key
 plot 'fig10_accel.csv' skip 1 using 1:3 with lines lw 0.7 lc rgb '#3060b0' notitle
-set arrow from 0.452078301, graph 0 to 0.452078301, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.457844108, graph 0 to 0.457844108, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.460411729, graph 0 to 0.460411729, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.466177535, graph 0 to 0.466177535, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.468745169, graph 0 to 0.468745169, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.474510977, graph 0 to 0.474510977, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
-set arrow from 0.477078539, graph 0 to 0.477078539, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.452078622, graph 0 to 0.452078622, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.45784443, graph 0 to 0.45784443, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.460412048, graph 0 to 0.460412048, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.466177855, graph 0 to 0.466177855, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.468745492, graph 0 to 0.468745492, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.4745113, graph 0 to 0.4745113, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.47707886, graph 0 to 0.47707886, graph 1 nohead dt 2 lc rgb '#e02020'
 set title '(b) enlarged 0.45-0.48 s'
 set xrange [0.45:0.48]
 set key top right

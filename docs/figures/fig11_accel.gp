@@ -18,8 +18,8 @@ set title '(a) 0-0.7 s'
 set xrange [0:0.7]
 unset key
 plot 'fig11_accel.csv' skip 1 using 1:3 with lines lw 0.7 lc rgb '#3060b0' notitle
-set arrow from 0.452119456, graph 0 to 0.452119456, graph 1 nohead dt 2 lc rgb '#e02020'
-set arrow from 0.458104996, graph 0 to 0.458104996, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
+set arrow from 0.452119453, graph 0 to 0.452119453, graph 1 nohead dt 2 lc rgb '#e02020'
+set arrow from 0.458104993, graph 0 to 0.458104993, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
 set arrow from 0.460452894, graph 0 to 0.460452894, graph 1 nohead dt 2 lc rgb '#e02020'
 set arrow from 0.466438437, graph 0 to 0.466438437, graph 1 nohead dt 3 lw 2 lc rgb '#20a020'
 set arrow from 0.468786427, graph 0 to 0.468786427, graph 1 nohead dt 2 lc rgb '#e02020'

@@ -21,10 +21,10 @@ set rmargin 4
 set grid noytics
 set key at graph 0.6, graph 0.98 right top horizontal font ',11'
 array scale[3]
-set ytics ('0' 0, '9.3' 1, '0' 1.5, '38.3' 2.5, '0' 3, '303.6' 4)
+set ytics ('0' 0, '9.3' 1, '0' 1.5, '38.3' 2.5, '0' 3, '303.5' 4)
 scale[1] = 9.25335414
 scale[2] = 38.296059
-scale[3] = 303.556167
+scale[3] = 303.495299
 unset arrow
 unset label
 set title '(a) w_d = 0.10 mm'
@@ -57,7 +57,7 @@ set label '' at 53.3327, 2.83 point pt 4 ps 1.2 lc rgb '#208020'
 set label '' at 800.006, 2.83 point pt 8 ps 1.2 lc rgb '#208020'
 set label '' at 309.08, 2.83 point pt 10 ps 1.2 lc rgb '#208020'
 set label '8000 r/min' at graph 0.005, first 3.85 left textcolor lt 3
-set label 'largest 303.6 m/s^2 at 1598 Hz = 3.00 BPFO' at graph 0.995, first 4.12 right
+set label 'largest 303.5 m/s^2 at 1598 Hz = 3.00 BPFO' at graph 0.995, first 4.12 right
 plot for [s=0:2] 'fig13_spectrum_wd010.csv' skip 1 using 1:($1 < 5 ? NaN : column(s + 2) / scale[s + 1] + s * 1.5) with lines lw 1 lc s + 1 notitle, \
       NaN with lines lw 2 lc rgb '#e02020' title 'BPFO and harmonics', \
       NaN with points pt 4 ps 1.2 lc rgb '#208020' title 'FTF', \
